@@ -59,3 +59,25 @@ int32_t fmepf_rho_q15(int32_t acc, uint32_t n)
   if (acc <= 0 || n == 0) return 0;
   return fmepf_rho_q15_scaled(acc, fmepf_rsqrt_q30(n));
 }
+
+static unsigned leading_zeros(uint32_t x)
+{
+  unsigned n = 0;
+  while (n < 32 && !(x & (0x80000000u >> n))) ++n;
+  return n;
+}
+
+void fmepf_normalize_q31(uint32_t *w_q31, int n, uint32_t sum)
+{
+  uint32_t r;
+  unsigned z;
+  int i;
+  if (sum == 0) {
+    for (i = 0; i < n; ++i) w_q31[i] = 0x80000000u / (uint32_t)n;
+    return;
+  }
+  z = leading_zeros(sum);
+  r = fmepf_recip_q63(sum << z);
+  for (i = 0; i < n; ++i)
+    w_q31[i] = (uint32_t)(((uint64_t)w_q31[i] * r + ((uint64_t)1 << (31 - z))) >> (32 - z));
+}

@@ -17,6 +17,14 @@
  *                             add, a shift and the clamp, no division or square root. acc < 2^31
  *                             and r <= 2^30: the product fits 61 bits; + 2^38 rounds the >> 39
  *                             half up (to nearest); the clamp saturates at 32767.
+ * fmepf_normalize_q31(w, n, S) = the weights' normalization to a Q31 sum, natural C, for the
+ *                             weighting kernels' sum S = w_0 + ... + w_{n-1}: S = 0 gives the
+ *                             uniform floor(2^31 / n); otherwise with z = leading zeros of S and
+ *                             r = fmepf_recip_q63(S << z), w_i = (w_i r + 2^(31 - z)) >> (32 - z),
+ *                             i.e. round(w_i 2^31 / S) to nearest, half up (the uint64 product
+ *                             w_i r < 2^64 since w_i <= S). particle_weights_cn.c and
+ *                             distance_weights_cn.c share it; particle_weights.c is its intrinsic
+ *                             form (_lmbd, _mpy32u pairs), bit-exact.
  */
 #ifndef OMNINAV_FMEPF_SCALAR_H
 #define OMNINAV_FMEPF_SCALAR_H
@@ -30,6 +38,7 @@ extern "C" {
 uint32_t fmepf_rsqrt_q30(uint32_t n);
 uint32_t fmepf_recip_q63(uint32_t normalized);
 int32_t fmepf_rho_q15(int32_t acc, uint32_t n);
+void fmepf_normalize_q31(uint32_t *w_q31, int n, uint32_t sum);
 
 static inline int32_t fmepf_rho_q15_scaled(int32_t acc, uint32_t rsqrt_q30)
 {

@@ -15,18 +15,10 @@ static uint32_t likelihood_q15(int32_t t_q23)
   return (uint32_t)(lo - (((lo - hi) * f + (1 << 14)) >> 15)); /* (lo - hi) * f < 2^24 */
 }
 
-static unsigned leading_zeros(uint32_t x)
-{
-  unsigned n = 0;
-  while (n < 32 && !(x & (0x80000000u >> n))) ++n;
-  return n;
-}
-
 int particle_weights_cn(const int16_t *rho_q15, int n, int k_q8, uint32_t *w_q31)
 {
   int32_t rho_max = 0;
-  uint32_t sum = 0, r;
-  unsigned z;
+  uint32_t sum = 0;
   int i;
   if (n < 1 || n > PARTICLE_WEIGHTS_MAX_N || k_q8 < 0 || k_q8 > 32767) return -1;
   for (i = 0; i < n; ++i)
@@ -37,13 +29,6 @@ int particle_weights_cn(const int16_t *rho_q15, int n, int k_q8, uint32_t *w_q31
     w_q31[i] = (uint32_t)(((uint64_t)w_q31[i] * p + (1u << 14)) >> 15);
     sum += w_q31[i];
   }
-  if (sum == 0) {
-    for (i = 0; i < n; ++i) w_q31[i] = 0x80000000u / (uint32_t)n;
-    return 0;
-  }
-  z = leading_zeros(sum);
-  r = fmepf_recip_q63(sum << z);
-  for (i = 0; i < n; ++i)
-    w_q31[i] = (uint32_t)(((uint64_t)w_q31[i] * r + ((uint64_t)1 << (31 - z))) >> (32 - z));
+  fmepf_normalize_q31(w_q31, n, sum);
   return 0;
 }

@@ -17,18 +17,10 @@ static uint32_t likelihood_q15(uint64_t t_q20)
   return (uint32_t)(lo - (((lo - hi) * (int32_t)f + (1 << 14)) >> 15)); /* (lo - hi) * f < 2^24 */
 }
 
-static unsigned leading_zeros(uint32_t x)
-{
-  unsigned n = 0;
-  while (n < 32 && !(x & (0x80000000u >> n))) ++n;
-  return n;
-}
-
 int distance_weights_cn(const int32_t *d2_q8, int n, uint32_t k_q12, uint32_t *w_q31)
 {
   int32_t d2_min = 0x7FFFFFFF;
-  uint32_t sum = 0, r;
-  unsigned z;
+  uint32_t sum = 0;
   int i;
   if (n < 1 || n > DISTANCE_WEIGHTS_MAX_N || k_q12 > 65535u) return -1;
   for (i = 0; i < n; ++i) {
@@ -41,13 +33,6 @@ int distance_weights_cn(const int32_t *d2_q8, int n, uint32_t k_q12, uint32_t *w
     w_q31[i] = (uint32_t)(((uint64_t)w_q31[i] * p + (1u << 14)) >> 15);
     sum += w_q31[i];
   }
-  if (sum == 0) {
-    for (i = 0; i < n; ++i) w_q31[i] = 0x80000000u / (uint32_t)n;
-    return 0;
-  }
-  z = leading_zeros(sum);
-  r = fmepf_recip_q63(sum << z);
-  for (i = 0; i < n; ++i)
-    w_q31[i] = (uint32_t)(((uint64_t)w_q31[i] * r + ((uint64_t)1 << (31 - z))) >> (32 - z));
+  fmepf_normalize_q31(w_q31, n, sum);
   return 0;
 }
