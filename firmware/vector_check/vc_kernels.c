@@ -416,10 +416,23 @@ unsigned long vc_random_cases(int k, unsigned long cases, unsigned long seed, lo
         uint32_t *w = (uint32_t *)alloc_aligned(4 * (unsigned long)n);
         uint16_t *u = (uint16_t *)alloc_aligned(2 * (unsigned long)n);
         const unsigned long cap = 0xFFFFFFFFUL / (unsigned long)n;
+        /* One case in three puts boundaries on pointers (w_i = k_i m, the k_i summing to n: every
+         * C_i n / T an integer, u mostly 0) or, with 1 added to w_0, just past them: where the
+         * intrinsic form's counting walk estimates its quotient one short. */
+        const long tie = rng_range(&s, 0, 2) == 0 ? 1 + rng_range(&s, 0, 1) : 0;
+        long left = n;
         for (i = 0; w && u && i < n; ++i) {
-          w[i] = (uint32_t)(rng_range(&s, 0, 4) == 0 ? 0 : (rng_next(&s) * 256UL + rng_next(&s)) % (cap + 1));
-          u[i] = (uint16_t)(rng_next(&s) & 0xFFFF);
+          if (tie) {
+            const long draw = rng_range(&s, 0, 2), k_i = i == n - 1 ? left : (draw < left ? draw : left);
+            left -= k_i;
+            w[i] = (uint32_t)((cap - 1UL) * (unsigned long)k_i);
+            u[i] = (uint16_t)(rng_range(&s, 0, 3) == 0 ? rng_next(&s) & 0xFFFF : 0);
+          } else {
+            w[i] = (uint32_t)(rng_range(&s, 0, 4) == 0 ? 0 : (rng_next(&s) * 256UL + rng_next(&s)) % (cap + 1));
+            u[i] = (uint16_t)(rng_next(&s) & 0xFFFF);
+          }
         }
+        if (w && tie == 2) w[0] += 1u;
         owned[n_owned++] = w;
         owned[n_owned++] = u;
         in.p[0] = n;

@@ -185,8 +185,8 @@ TEST(CensusParticleWeights, PlanCountsEqualTheCensus) {
   }
 }
 
-// Uniform weights: every particle crosses one boundary (n - 1 steps); all weight on the first
-// particle: the pointer never passes its boundary (0 steps).
+// Uniform weights and all weight on the first particle: the counting walk does the same work for
+// both (the plan ignores the boundary steps the walk of resample_q31_cn.c would take).
 TEST(CensusResample, PlanCountsEqualTheCensus) {
   for (int n : {1, 9, 100}) {
     for (bool uniform : {true, false}) {

@@ -1,6 +1,10 @@
 // Resampling kernel: intrinsic == natural on >= 5000 random weight sets (systematic and
-// stratified), the exact-rational definition checked independently, and the edge cases.
+// stratified), the exact-rational definition checked independently, and the edge cases; the
+// intrinsic form's counting walk (resample_q31.c) also on boundaries at and just past a pointer
+// and totals near 2^32, where its quotient estimate is one short.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "dsp_kernels/fmepf/resample_q31.h"
 #include "tests/dsp_kernels/kernel_harness.hpp"
@@ -78,6 +82,39 @@ TEST(ResampleQ31, IntrinsicEqualsNaturalEqualsDefinition) {
   }
 }
 
+// Weights k_i m with sum k_i = n make every C_i n / T an integer (boundaries on the pointers of
+// u = 0); adding 1 to w_0 puts each just past one (C_i n - q T = n - q, tiny against T), where
+// the counting walk's estimate of q is one short and its second candidate pointer decides. Up to
+// n = RESAMPLE_MAX_N, T near 2^32.
+TEST(ResampleQ31, CountingWalkEqualsTheWalkAtAndJustPastPointers) {
+  Rng rng(6402);
+  int just_past = 0;
+  for (int i = 0; i < kernel_test::kRandomCases; ++i) {
+    const int n = rng.chance(10) ? rng.uniform(1, RESAMPLE_MAX_N) : rng.uniform(1, 200);
+    const bool past = rng.chance(50);
+    ResampleCase c{std::vector<uint32_t>(static_cast<size_t>(n)), {}, rng.uniform(0, 1)};
+    const uint32_t m = 0xFFFFFFFFu / static_cast<uint32_t>(n) - 1u;
+    int left = n;
+    for (int p = 0; p < n; ++p) {
+      const int k = p == n - 1 ? left : std::min(left, rng.uniform(0, 2));
+      left -= k;
+      c.w[static_cast<size_t>(p)] = m * static_cast<uint32_t>(k);
+    }
+    if (past) c.w[0] += 1u;
+    just_past += past ? 1 : 0;
+    c.u.resize(c.stride ? static_cast<size_t>(n) : 1u);
+    for (auto& v : c.u) v = static_cast<uint16_t>(rng.chance(70) ? 0 : rng.next());
+    int sn = 1, si = 1;
+    const auto pn = run(resample_q31_cn, c, &sn);
+    const auto pi = run(resample_q31, c, &si);
+    ASSERT_EQ(sn, 0);
+    ASSERT_EQ(si, 0);
+    ASSERT_TRUE(pn.same_bytes(pi)) << "case " << i << " n " << n;
+    ASSERT_TRUE(pi.guards_intact());
+  }
+  EXPECT_GT(just_past, kernel_test::kRandomCases / 3);
+}
+
 TEST(ResampleQ31, UniformWeightsKeepEveryParticleAndOneHotTakesAll) {
   const int n = 100;
   ResampleCase uniform{std::vector<uint32_t>(n, 0x80000000u / n), {0}, 0};
@@ -86,8 +123,15 @@ TEST(ResampleQ31, UniformWeightsKeepEveryParticleAndOneHotTakesAll) {
   for (int j = 0; j < n; ++j) ASSERT_EQ(p[static_cast<size_t>(j)], j);
   ResampleCase one_hot{std::vector<uint32_t>(n, 0u), {65535}, 0};
   one_hot.w[42] = 0x80000000u;
-  const auto q = run(resample_q31_cn, one_hot, &status);
-  for (int j = 0; j < n; ++j) ASSERT_EQ(q[static_cast<size_t>(j)], 42);
+  for (auto kernel : {resample_q31_cn, resample_q31}) {
+    const auto q = run(kernel, one_hot, &status);
+    for (int j = 0; j < n; ++j) ASSERT_EQ(q[static_cast<size_t>(j)], 42);
+  }
+  ResampleCase zero{std::vector<uint32_t>(n, 0u), {0}, 0};  // T = 0: every pointer past every boundary
+  for (auto kernel : {resample_q31_cn, resample_q31}) {
+    const auto z = run(kernel, zero, &status);
+    for (int j = 0; j < n; ++j) ASSERT_EQ(z[static_cast<size_t>(j)], n - 1);
+  }
 }
 
 TEST(ResampleQ31, RestrictionsRejected) {
