@@ -15,5 +15,7 @@
 #define particle_weights particle_weights_census
 #define resample_q31 resample_q31_census
 #define propagate_cv propagate_cv_census
+#define class_map_uyvy class_map_uyvy_census
+#define box_counts_rows box_counts_rows_census
 
 #endif

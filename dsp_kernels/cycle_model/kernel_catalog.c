@@ -1,6 +1,7 @@
 #include "dsp_kernels/cycle_model/kernel_catalog.h"
 
 #include "dsp_kernels/cycle_model/fmepf_plans.h"
+#include "dsp_kernels/cycle_model/recognition_plans.h"
 
 #include <stdio.h>
 
@@ -40,6 +41,30 @@ size_t cm_kernel_catalog(const cm_frame_sizes *sizes, cm_catalog_entry *entries,
   if ((e = next_entry(entries, &count, capacity, 1)) != NULL) {
     cm_resample_q31_plan(n, n > 0 ? n - 1u : 0u, &e->plan);
     snprintf(e->sizes, sizeof e->sizes, "%u particles", n);
+  }
+  return count;
+}
+
+size_t cm_other_kernel_catalog(const cm_frame_sizes *sizes, cm_catalog_entry *entries, size_t capacity) {
+  const unsigned bins = 1u << sizes->bins_log2, shift = 8u - sizes->bins_log2, w = sizes->window_px;
+  const unsigned fw = CM_RECOGNIZER_FRAME_W, fh = CM_RECOGNIZER_FRAME_H;
+  size_t count = 0;
+  cm_catalog_entry *e;
+  if ((e = next_entry(entries, &count, capacity, 0)) != NULL) {
+    cm_hist_uv_uyvy_plan(0, w, w, shift, &e->plan);
+    snprintf(e->sizes, sizeof e->sizes, "%ux%u window, %ux%u bins (track start)", w, w, bins, bins);
+  }
+  if ((e = next_entry(entries, &count, capacity, 0)) != NULL) {
+    cm_bhattacharyya_q15_plan(bins * bins, &e->plan);
+    snprintf(e->sizes, sizeof e->sizes, "%u bins (track start)", bins * bins);
+  }
+  if ((e = next_entry(entries, &count, capacity, 0)) != NULL) {
+    cm_class_map_uyvy_plan(0, fw, fh, &e->plan);
+    snprintf(e->sizes, sizeof e->sizes, "%ux%u frame (recognition)", fw, fh);
+  }
+  if ((e = next_entry(entries, &count, capacity, 0)) != NULL) {
+    cm_box_counts_rows_plan(fw, fh, &e->plan);
+    snprintf(e->sizes, sizeof e->sizes, "%ux%u frame (recognition)", fw, fh);
   }
   return count;
 }

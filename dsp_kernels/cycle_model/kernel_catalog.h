@@ -32,6 +32,13 @@ typedef struct cm_catalog_entry {
 /* Fills up to `capacity` entries (CM_CATALOG_MAX suffices); returns how many. */
 size_t cm_kernel_catalog(const cm_frame_sizes *sizes, cm_catalog_entry *entries, size_t capacity);
 
+/* Our kernels that run outside the per-landmark step (calls_per_landmark 0): the model histogram
+ * and its Bhattacharyya coefficient when a track starts (window, bins), and the recognizer's class
+ * map and box counts over its widest region, the whole PAL frame (CM_RECOGNIZER_FRAME_W x _H). */
+#define CM_RECOGNIZER_FRAME_W 720u
+#define CM_RECOGNIZER_FRAME_H 576u
+size_t cm_other_kernel_catalog(const cm_frame_sizes *sizes, cm_catalog_entry *entries, size_t capacity);
+
 #ifdef __cplusplus
 }
 #endif

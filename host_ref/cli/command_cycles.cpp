@@ -1,6 +1,7 @@
 // omninav cycles [--json] [--window PX] [--region PX] [--bins-log2 N] [--particles N]: the C64x+
 // kernel cycle model - for each of our kernels its formula, modelled and physical-bound cycles and
-// the schedule of each loop (ii, resource and recurrence bounds, stages); and the calibration
+// the schedule of each loop (ii, resource and recurrence bounds, stages), for the per-landmark step
+// and for the kernels outside it (track start, the recognizer); and the calibration
 // against TI's published cycle counts (DSP_dotprod, IMG_mad_16x16, IMG_histogram).
 #include "dsp_kernels/cycle_model/calibration.h"
 #include "dsp_kernels/cycle_model/fmepf_plans.h"
@@ -35,16 +36,10 @@ nlohmann::json loops_json(const c64x_kernel_plan& plan) {
   return loops;
 }
 
-nlohmann::json cycles_json(const cm_frame_sizes& sizes) {
-  cm_catalog_entry entries[CM_CATALOG_MAX];
-  const size_t n = cm_kernel_catalog(&sizes, entries, CM_CATALOG_MAX);
+nlohmann::json kernels_json(const cm_catalog_entry* entries, size_t n) {
   nlohmann::json kernels = nlohmann::json::array();
-  unsigned long per_landmark = 0;
-  double per_landmark_bound = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const c64x_kernel_cycles c = c64x_plan_cycles(&entries[i].plan);
-    per_landmark += c.modelled * entries[i].calls_per_landmark;
-    per_landmark_bound += c.bound * static_cast<double>(entries[i].calls_per_landmark);
     kernels.push_back({{"name", entries[i].plan.kernel},
                        {"sizes", entries[i].sizes},
                        {"formula", entries[i].plan.formula},
@@ -55,6 +50,22 @@ nlohmann::json cycles_json(const cm_frame_sizes& sizes) {
                        {"straight_cycles", entries[i].plan.straight_cycles},
                        {"loops", loops_json(entries[i].plan)}});
   }
+  return kernels;
+}
+
+nlohmann::json cycles_json(const cm_frame_sizes& sizes) {
+  cm_catalog_entry entries[CM_CATALOG_MAX];
+  const size_t n = cm_kernel_catalog(&sizes, entries, CM_CATALOG_MAX);
+  unsigned long per_landmark = 0;
+  double per_landmark_bound = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const c64x_kernel_cycles c = c64x_plan_cycles(&entries[i].plan);
+    per_landmark += c.modelled * entries[i].calls_per_landmark;
+    per_landmark_bound += c.bound * static_cast<double>(entries[i].calls_per_landmark);
+  }
+  const nlohmann::json kernels = kernels_json(entries, n);
+  const size_t m_other = cm_other_kernel_catalog(&sizes, entries, CM_CATALOG_MAX);
+  const nlohmann::json other_kernels = kernels_json(entries, m_other);
   cm_calibration_point points[16];
   const size_t m = cm_calibration_points(points, 16);
   nlohmann::json calibration = nlohmann::json::array();
@@ -76,21 +87,28 @@ nlohmann::json cycles_json(const cm_frame_sizes& sizes) {
           {"loop_setup_cycles", C64X_LOOP_SETUP_CYCLES},
           {"rho_q15_cycles", CM_RHO_Q15_CYCLES},
           {"kernels", kernels},
+          {"other_kernels", other_kernels},
           {"cycles_per_landmark", per_landmark},
           {"bound_cycles_per_landmark", per_landmark_bound},
           {"calibration", calibration}};
 }
 
-void print_text(const nlohmann::json& j) {
-  std::printf("%-18s %-56s %6s %10s %10s %6s  formula\n", "kernel", "sizes", "calls", "modelled", "bound", "x");
-  for (const auto& k : j["kernels"]) {
+void print_kernels(const nlohmann::json& kernels) {
+  for (const auto& k : kernels) {
     std::printf("%-18s %-56s %6lu %10lu %10.0f %6.2f  %s\n", k["name"].get<std::string>().c_str(),
                 k["sizes"].get<std::string>().c_str(), k["calls_per_landmark"].get<unsigned long>(),
                 k["modelled_cycles"].get<unsigned long>(), k["bound_cycles"].get<double>(),
                 k["over_bound"].get<double>(), k["formula"].get<std::string>().c_str());
   }
+}
+
+void print_text(const nlohmann::json& j) {
+  std::printf("%-18s %-56s %6s %10s %10s %6s  formula\n", "kernel", "sizes", "calls", "modelled", "bound", "x");
+  print_kernels(j["kernels"]);
   std::printf("per landmark and frame: %lu cycles modelled, %.0f bound\n", j["cycles_per_landmark"].get<unsigned long>(),
               j["bound_cycles_per_landmark"].get<double>());
+  std::printf("\noutside the per-landmark step (track start, recognition):\n");
+  print_kernels(j["other_kernels"]);
   std::printf("\n%-42s %10s %10s %8s  unit, source\n", "calibration", "published", "predicted", "error");
   for (const auto& c : j["calibration"]) {
     std::printf("%-42s %10lu %10lu %7.1f%%  %s, %s\n", c["name"].get<std::string>().c_str(),

@@ -59,7 +59,9 @@ vc_cases = [l for l in vc_lines if re.match(r"^(PASS|FAIL) [a-z_0-9]+/", l)]
 vc_random = [l for l in vc_lines if re.match(r"^(PASS|FAIL) random ", l)]
 budget = {k: json.load(open(f"{out}/budget_{k}/budget.json")) for k in ("paper", "256")}
 per_landmark = cycles["cycles_per_landmark"]
-worst_ratio = max(k["over_bound"] for k in cycles["kernels"])
+every_kernel = cycles["kernels"] + cycles["other_kernels"]
+worst_ratio = max(k["over_bound"] for k in every_kernel)
+over = [f"{k['name']} {k['over_bound']:.2f}" for k in every_kernel if k["over_bound"] > 1.5]
 worst_cal = max(abs(c["error_pct"]) for c in cycles["calibration"])
 fps = pipeline["frames_per_s"]
 def verdict(ok): return "met" if ok else "NOT met"
@@ -69,7 +71,7 @@ md = ["# C64x+ fixed-point kernels", "",
       "## Acceptance (issue 12)", "",
       "| figure | asked | measured | |", "|---|---|---|---|",
       f"| modelled cycles per landmark (60x60 search, 30x30 window, 16x16 bins, 100 particles, all kernels) | <= 60 000 | {per_landmark} | {verdict(per_landmark <= 60000)} |",
-      f"| every kernel within 1.5x of its physical bound | <= 1.5 | worst {worst_ratio:.2f} | {verdict(worst_ratio <= 1.5)} |",
+      f"| every kernel within 1.5x of its physical bound (per-landmark step, track start, recognizer) | <= 1.5 | worst {worst_ratio:.2f}" + (f"; over 1.5: {', '.join(over)}" if over else "") + f" | {verdict(worst_ratio <= 1.5)} |",
       f"| calibration: every TI figure within 10% | <= 10% | worst {worst_cal:.1f}% | {verdict(worst_cal <= 10.0)} |",
       f"| host pipeline (bench_pipeline, FMEPF 2 landmarks x 100 particles, one core) | >= 20 000 frames/s | {fps:.0f} frames/s (CPU time {pipeline['cpu_time']:.1f} {pipeline['time_unit']}/frame) | {verdict(fps >= 20000)} |",
       f"| paper configuration latency (`omninav budget --landmarks 2`, p99) | <= 0.5 ms | {budget['paper']['latency_ms']['p99']:.3f} ms | {verdict(budget['paper']['latency_ms']['p99'] <= 0.5)} |",
@@ -82,6 +84,22 @@ md = ["# C64x+ fixed-point kernels", "",
       "| kernel | sizes | calls per landmark | modelled cycles | physical bound | x bound |", "|---|---|---|---|---|---|"]
 for k in cycles["kernels"]:
     md.append(f"| {k['name']} | {k['sizes']} | {k['calls_per_landmark']} | {k['modelled_cycles']} | {k['bound_cycles']:.0f} | {k['over_bound']:.2f} |")
+md += ["", "Outside the per-landmark step: the model histogram and its coefficient when a track starts, the recognizer's "
+       "class map and box counts (`dsp_kernels/recognition/`) over its widest region, the whole frame.", "",
+       "| kernel | sizes | modelled cycles | physical bound | x bound |", "|---|---|---|---|---|"]
+for k in cycles["other_kernels"]:
+    md.append(f"| {k['name']} | {k['sizes']} | {k['modelled_cycles']} | {k['bound_cycles']:.0f} | {k['over_bound']:.2f} |")
+md += ["", "Loops of every kernel but the ROI match (below): ii against its two bounds.", "",
+       "| kernel | loop | trips x entries | ii | resource bound | recurrence bound | cycles |", "|---|---|---|---|---|---|---|"]
+for k in every_kernel:
+    if k["name"] == "roi_match":
+        continue
+    for l in k["loops"]:
+        if l["trips"] == 0 or l["entries"] == 0:
+            continue
+        md.append(f"| {k['name']} | {l['name']} | {l['trips']} x {l['entries']} | {l['ii']} | {l['resource_bound']:.2f} | {l['recurrence_bound']} | {l['cycles']} |")
+md += ["", "## Where each kernel stands, and what is next (`dsp_kernels/PLANS.md`)", ""]
+md += open("dsp_kernels/PLANS.md").read().strip().splitlines()[2:]  # its own title and blank line dropped
 md += ["", "Loops of the ROI match (its sparse form, `dsp_kernels/fmepf/roi_match_sparse.h`): ii against its two bounds.", "",
        "| loop | trips x entries | ii | resource bound | recurrence bound | cycles |", "|---|---|---|---|---|---|"]
 for k in cycles["kernels"]:

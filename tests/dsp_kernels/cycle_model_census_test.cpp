@@ -5,12 +5,15 @@
 #include "dsp_kernels/c6x/c6x_census.h"
 #include "dsp_kernels/c6x/c6x_census_names.h"  // the kernel names below mean their census builds
 #include "dsp_kernels/cycle_model/fmepf_plans.h"
+#include "dsp_kernels/cycle_model/recognition_plans.h"
 #include "dsp_kernels/fmepf/bhattacharyya.h"
 #include "dsp_kernels/fmepf/hist_uv_uyvy.h"
 #include "dsp_kernels/fmepf/particle_weights.h"
 #include "dsp_kernels/fmepf/propagate_cv.h"
 #include "dsp_kernels/fmepf/resample_q31.h"
 #include "dsp_kernels/fmepf/roi_match.h"
+#include "dsp_kernels/recognition/box_counts.h"
+#include "dsp_kernels/recognition/class_map_uyvy.h"
 #include "tests/dsp_kernels/kernel_harness.hpp"
 
 #include <gtest/gtest.h>
@@ -201,6 +204,35 @@ TEST(CensusResample, PlanCountsEqualTheCensus) {
       cm_resample_q31_plan(static_cast<unsigned>(n), uniform ? static_cast<unsigned long>(n - 1) : 0ul, &plan);
       expect_plan_matches_census(plan);
     }
+  }
+}
+
+// Even and odd x0, rows with and without quads and tails.
+TEST(CensusClassMap, PlanCountsEqualTheCensus) {
+  const int width = 96, height = 12;
+  const std::vector<uint8_t> frame = random_frame(width, height, 21u);
+  const uint8_t box[4] = {60, 160, 70, 180};
+  for (const auto& [x0, w] : std::vector<std::pair<int, int>>{{0, 64}, {1, 61}, {3, 7}, {2, 1}, {5, 90}}) {
+    SCOPED_TRACE(std::to_string(x0) + " " + std::to_string(w));
+    std::vector<uint8_t> mask(static_cast<size_t>(w * 5));
+    c6x_census_reset();
+    ASSERT_EQ(class_map_uyvy(frame.data(), 2 * width, x0, 2, w, 5, box, mask.data(), w), 0);
+    c64x_kernel_plan plan;
+    cm_class_map_uyvy_plan(x0, static_cast<unsigned>(w), 5u, &plan);
+    expect_plan_matches_census(plan);
+  }
+}
+
+TEST(CensusBoxCounts, PlanCountsEqualTheCensus) {
+  for (int w : {1, 4, 30, 61}) {
+    SCOPED_TRACE(w);
+    std::vector<uint8_t> map(static_cast<size_t>(w * 6), 1);
+    std::vector<int32_t> table(static_cast<size_t>((w + 1) * 7), 0);
+    c6x_census_reset();
+    ASSERT_EQ(box_counts_rows(map.data(), w, w, 0, 6, table.data(), w + 1), 0);
+    c64x_kernel_plan plan;
+    cm_box_counts_rows_plan(static_cast<unsigned>(w), 6u, &plan);
+    expect_plan_matches_census(plan);
   }
 }
 

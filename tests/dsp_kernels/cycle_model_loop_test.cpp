@@ -4,6 +4,7 @@
 #include "dsp_kernels/cycle_model/calibration.h"
 #include "dsp_kernels/cycle_model/fmepf_plans.h"
 #include "dsp_kernels/cycle_model/kernel_catalog.h"
+#include "dsp_kernels/cycle_model/recognition_plans.h"
 #include "dsp_kernels/cycle_model/ti_kernels.h"
 
 #include <gtest/gtest.h>
@@ -148,8 +149,8 @@ TEST(C64xCalibration, EveryTiKernelWithinTenPercentOfPublished) {
 }
 
 // Every loop of every plan - our kernels at several frame sizes and model sizes, both roi_match
-// forms, the TI calibration kernels - is scheduled at an ii no lower than its resource bound nor
-// its recurrence bound. (A pipelined loop of ii > 14 does not fit the SPLOOP buffer: the compiler
+// forms, the recognizer's class map and box counts, the TI calibration kernels - is scheduled at
+// an ii no lower than its resource bound nor its recurrence bound. (A pipelined loop of ii > 14 does not fit the SPLOOP buffer: the compiler
 // pipelines it the C64x way, with a branch; propagate_cv's 24-cycle generator chain is one.)
 void expect_every_loop_at_or_above_its_bounds(const c64x_kernel_plan& plan) {
   ASSERT_GT(plan.n_runs, 0u) << plan.kernel;
@@ -172,6 +173,9 @@ TEST(C64xLoopBounds, EveryLoopsIiIsAtLeastBothOfItsBounds) {
         const size_t n = cm_kernel_catalog(&sizes, entries, CM_CATALOG_MAX);
         ASSERT_GE(n, 4u);
         for (size_t i = 0; i < n; ++i) expect_every_loop_at_or_above_its_bounds(entries[i].plan);
+        const size_t m = cm_other_kernel_catalog(&sizes, entries, CM_CATALOG_MAX);
+        ASSERT_EQ(m, 4u);
+        for (size_t i = 0; i < m; ++i) expect_every_loop_at_or_above_its_bounds(entries[i].plan);
       }
     }
   }
@@ -185,6 +189,15 @@ TEST(C64xLoopBounds, EveryLoopsIiIsAtLeastBothOfItsBounds) {
   for (unsigned x0 : {0u, 1u}) {
     c64x_kernel_plan plan;
     cm_hist_uv_uyvy_plan(static_cast<int>(x0), 31, 30, 4, &plan);
+    expect_every_loop_at_or_above_its_bounds(plan);
+  }
+  for (int x0 : {0, 1}) {  // the recognizer's kernels: a search region and the whole PAL frame
+    c64x_kernel_plan plan;
+    cm_class_map_uyvy_plan(x0, 288, 288, &plan);
+    expect_every_loop_at_or_above_its_bounds(plan);
+    cm_class_map_uyvy_plan(x0, 719, 576, &plan);
+    expect_every_loop_at_or_above_its_bounds(plan);
+    cm_box_counts_rows_plan(static_cast<unsigned>(719 + x0), 576, &plan);
     expect_every_loop_at_or_above_its_bounds(plan);
   }
   c64x_kernel_plan plan;
