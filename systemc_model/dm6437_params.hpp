@@ -73,21 +73,24 @@ namespace omninav::sc {
   X(rts_double_op_cycles, 80.0, "cycles", "ASSUMPTION: a double add/sub/mul/compare/convert in TI's RTS (no FPU on the C64x+), call included") \
   X(rts_divd_cycles, 250.0, "cycles", "ASSUMPTION: __divd, double division in the RTS") \
   X(rts_sqrt_cycles, 500.0, "cycles", "ASSUMPTION: sqrt in the RTS (iterations of double divides)") \
+  X(rts_sqrtf_cycles, 250.0, "cycles", "ASSUMPTION: sqrtf in the RTS, half of sqrt: a 24-bit mantissa takes fewer Newton steps, each on 32-bit words rather than register pairs") \
   X(rts_trig_cycles, 1800.0, "cycles", "ASSUMPTION: sin, cos, tan, atan2 in the RTS (range reduction + polynomial in emulated double)") \
   X(other_step_cycles, 150.0, "cycles", "count of firmware/app: per work mark, the calls, argument set-up and loop prologues around the step (~40 instructions + branch delay slots)") \
-  X(other_propagation_cycles_per_particle, 6.0, "cycles", "count of fw_kernels.c fw_propagate + fw_track.c clamp_particles: 8 loads/stores, 8 shifts/adds, 4 compares per particle, 2 per cycle") \
-  X(other_weighting_cycles_per_particle, 10.0, "cycles", "count of fw_weigh_particles: 2 roi_origin (12 ops), 2 weight copies, the sum; uniform_weights") \
-  X(other_weighting_float_ops_per_particle, 10.0, "ops", "count of fw_fmepf.c weigh_particles: score-map index and rho of a particle in float (RTS)") \
-  X(other_match_float_ops, 40.0, "ops", "count of fw_fmepf.c per ROI pass: region_of_interest, rho, foreground ratio in float (RTS)") \
+  X(other_propagation_cycles_per_particle, 70.0, "cycles", "count of fw_fmepf.c propagate: 4 float -> Q16.16 conversions and 4 back in integer (fw_round.c, ~25 and ~30 ops each), ~3 ops a cycle") \
+  X(other_cloud_float_ops_per_particle, 16.0, "ops", "count of fw_fmepf.c cloud_statistics (4a, once a frame): weighted mean 2 mul 2 add, variance 2 sub 4 mul 2 add, velocity 2 mul 2 add, float in the RTS") \
+  X(other_weighting_cycles_per_particle, 35.0, "cycles", "count of fw_fmepf.c match_roi + weigh_particles per particle: window origin (2 fw_floor_pow2), band test, rho clamp, weight to Q31 and back in integer (fw_round.c): ~105 ops, ~3 a cycle; no float") \
+  X(other_match_float_ops, 25.0, "ops", "count of fw_fmepf.c per ROI pass: region_of_interest (margin, clamps, mean +- half: ~20), foreground ratio (a division, a min) in float (RTS)") \
   X(other_members_cycles_per_pixel_pair, 3.0, "cycles", "count of fw_color / foreground ratio: 2 loads, 4 compares, 3 adds per UYVY pair") \
   X(other_centroid_cycles_per_pixel, 4.0, "cycles", "count of weighted_centroid_cn (natural C): a load, a histogram-weight look-up, 3 MACs per pixel") \
   X(other_centroid_double_ops_per_window, 12.0, "ops", "count of fw_fmepf.c refine_centre: the centre and its shift in double") \
-  X(other_reform_cycles_per_particle, 12.0, "cycles", "count of distance_weights_cn + reform_around: d^2 in Q8, a table look-up, a product per particle") \
+  X(other_reform_cycles_per_particle, 60.0, "cycles", "count of distance_weights_cn + reform_around: d^2 to Q8, the weight to Q31 and back in integer (fw_round.c, ~80 ops), a table look-up, a product per particle") \
+  X(other_reform_float_ops_per_particle, 6.0, "ops", "count of fw_fmepf.c reform_around: dx, dy, dx^2 + dy^2 and the nearest in float (RTS)") \
   X(other_resampling_cycles_per_particle, 14.0, "cycles", "count of resample's gather of 4 arrays + the particle copy") \
   X(double_ops_per_libm_call, 10.0, "ops", "count of fw_ml.c project()/unproject(): ~40 double ops around its 4 libm calls; charged per libm call the firmware makes") \
   X(other_recognition_cycles_per_sample, 12.0, "cycles", "count of fw_class_map / fw_recognize: a coarse sample loaded and tested against the class boxes") \
   X(other_recognition_cycles_per_window, 400.0, "cycles", "count of fw_recognize: a fine window's bookkeeping around its histogram kernel") \
-  X(localize_double_ops_per_landmark, 60.0, "ops", "count of fw_ml.c outside the iterations: seed and CRLB per landmark (the iterations scale with their libm calls)") \
+  X(localize_double_ops_per_landmark, 60.0, "ops", "count of fw_ml.c outside the iterations: measurement and closed-form seed per landmark") \
+  X(localize_double_ops_per_evaluation, 140.0, "ops", "count of fw_ml.c project_with_jacobian + linearize per landmark and pose: projection ~35, analytic Jacobian ~50, normal equations ~55 (its sqrt and atan2 are charged as calls)") \
   X(frame_loop_double_ops, 60.0, "ops", "count of fw_frame_loop.c per frame: usable() per track, implausible_jump, Q8 <-> double conversions") \
   X(pose_encode_cycles, 800.0, "cycles", "count of pose_frame.c: 6 double -> fixed conversions in the RTS + CRC-16 over 28 bytes, 8 cycles a byte") \
   X(rts_float_op_cycles, 50.0, "cycles", "ASSUMPTION: a float op in the RTS (fw_model_from_hist's divisions: charged per bin by the kernel hook)") \

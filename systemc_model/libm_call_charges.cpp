@@ -1,6 +1,7 @@
 // The libm calls of the firmware in the loop (ld --wrap, systemc_model/CMakeLists.txt): on the
-// C64x+ each is a routine of TI's RTS in emulated double (no FPU), charged at its kind's cost
-// (dm6437_params.hpp: rts_sqrt_cycles, rts_trig_cycles, rts_double_op_cycles), then computed by
+// C64x+ each is a routine of TI's RTS in emulated double or single precision (no FPU), charged at
+// its kind's cost (dm6437_params.hpp: rts_sqrt_cycles, rts_sqrtf_cycles, rts_trig_cycles,
+// rts_double_op_cycles), then computed by
 // the host's libm exactly as the host build does. The model build of firmware/app is compiled
 // with -fno-builtin so that every such call is a call.
 #include "systemc_model/firmware_core.hpp"
@@ -31,6 +32,8 @@ double __real_exp(double);
 double __real_fmod(double, double);
 double __real_floor(double);
 double __real_log(double);
+double __real_ceil(double);
+float __real_sqrtf(float);
 
 double __wrap_log(double x) {
   charge("log", &omninav::sc::Dm6437Params::rts_trig_cycles);
@@ -64,6 +67,15 @@ double __wrap_exp(double x) {
 double __wrap_fmod(double x, double y) {
   charge("fmod", &omninav::sc::Dm6437Params::rts_divd_cycles, 2.0);
   return __real_fmod(x, y);
+}
+double __wrap_ceil(double x) {
+  charge("ceil", &omninav::sc::Dm6437Params::rts_double_op_cycles, 2.0);
+  return __real_ceil(x);
+}
+// Single precision: the float code around it is charged with its step (other_code_costs.cpp).
+float __wrap_sqrtf(float x) {
+  charge("sqrtf", &omninav::sc::Dm6437Params::rts_sqrtf_cycles, 1.0);
+  return __real_sqrtf(x);
 }
 double __wrap_floor(double x) {
   charge("floor", &omninav::sc::Dm6437Params::rts_double_op_cycles, 2.0);

@@ -1,5 +1,6 @@
 #include "firmware/app/fw_feature_shift.h"
 
+#include "firmware/app/fw_round.h"
 #include "tuning/omninav_tuning.h"
 
 #include <math.h>
@@ -34,15 +35,13 @@ static fw_rect intersect(fw_rect a, fw_rect b) {
 
 static int same_rect(fw_rect a, fw_rect b) { return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h; }
 
-static long round_half_away(double v) { return v >= 0.0 ? (long)floor(v + 0.5) : -(long)floor(-v + 0.5); }
-
 /* The square of `side` pixels centred at c (feature_shift_recognizer.cpp, square_at). */
 static fw_rect square_at(double cu, double cv, double side) {
   fw_rect r;
-  const long s0 = round_half_away(side);
+  const long s0 = fw_round_half_away(side);
   const int s = s0 > 1 ? (int)s0 : 1;
-  r.x = (int)round_half_away(cu - 0.5 * (s - 1));
-  r.y = (int)round_half_away(cv - 0.5 * (s - 1));
+  r.x = (int)fw_round_half_away(cu - 0.5 * (s - 1));
+  r.y = (int)fw_round_half_away(cv - 0.5 * (s - 1));
   r.w = r.h = s;
   return r;
 }

@@ -12,15 +12,22 @@
 #include "dsp_kernels/measurement/weighted_centroid.h"
 #include "firmware/app/fw_dma.h"
 #include "firmware/app/fw_platform.h"
+#include "firmware/app/fw_round.h"
 #include "tuning/omninav_tuning.h"
 
 #include <math.h>
 #include <string.h>
 
 #define BIN_SHIFT FW_HIST_BIN_SHIFT
-#define Q15 32768.0
-#define Q16 65536.0
-#define Q31 2147483648.0
+/* The fixed formats, by their fraction bits (every conversion scale is a power of two, so the
+ * conversions are integer work, fw_round.h). */
+#define Q8_BITS 8
+#define Q12_BITS 12
+#define Q15_BITS 15
+#define Q16_BITS 16
+#define Q31_BITS 31
+#define Q15_ONE 32768L
+#define Q31_ONE 2147483648.0
 
 typedef char fw_fmepf_window_fits_the_sqrt_table[FW_FMEPF_MAX_WINDOW * FW_FMEPF_MAX_WINDOW <= ROI_MATCH_MAX_WINDOW_PIXELS ? 1 : -1];
 typedef char fw_fmepf_takes_the_widest_window[FW_ROI_MAX <= FW_FMEPF_MAX_WINDOW ? 1 : -1];
@@ -42,10 +49,8 @@ static struct {
   int16_t rho_q15[FW_MAX_PARTICLES];
   int32_t d2_q8[FW_MAX_PARTICLES];
   uint16_t parent[FW_MAX_PARTICLES];
-  float rho[FW_MAX_PARTICLES];
   float tmp[FW_MAX_PARTICLES];
   int x0[FW_MAX_PARTICLES], y0[FW_MAX_PARTICLES];
-  uint16_t fg_q15[FW_HIST_BINS];
   float hist[FW_HIST_BINS], ring[FW_HIST_BINS], model[FW_HIST_BINS];
 } fw_particle_scratch;
 #define S fw_particle_scratch
@@ -104,17 +109,11 @@ static void rng64_skip_gaussians(fw_rng64 *rng, int count) {
 
 /* ---- the fixed engine's conversions (fixed_fmepf_kernels.cpp) -------------------------------- */
 
-static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+/* round(v * 2^bits), half up, into [lo, hi]; non-finite -> 0 (fw_round.h: integer work, the same
+ * bits as the fixed engine's floor(v * scale + 0.5) in double). */
+static int32_t to_fixed(double v, int bits, int32_t lo, int32_t hi) { return (int32_t)fw_round_pow2(v, bits, lo, hi); }
 
-static int32_t to_fixed(double v, double scale, double lo, double hi) {
-  const double r = floor(v * scale + 0.5);
-  return (int32_t)clampd(r == r && r - r == 0.0 ? r : 0.0, lo, hi); /* non-finite -> 0 */
-}
-
-static uint32_t to_q31(double v) {
-  const double r = floor(v * Q31 + 0.5);
-  return (uint32_t)clampd(r == r && r - r == 0.0 ? r : 0.0, 0.0, Q31);
-}
+static uint32_t to_q31(double v) { return (uint32_t)fw_round_pow2(v, Q31_BITS, 0, (int64_t)1 << 31); }
 
 static float minf(float a, float b) { return b < a ? b : a; }
 static float maxf(float a, float b) { return a < b ? b : a; }
@@ -124,9 +123,13 @@ static float maxf(float a, float b) { return a < b ? b : a; }
 /* Top-left of the window centred at (cx, cy), clamped inside the frame (pixel centres are integers,
  * so a window of w pixels centred at cx starts at cx - (w - 1) / 2). */
 static int clamp_start(double c, int win, int size) {
-  const double start = floor(c - 0.5 * (win - 1) + 0.5);
-  if (!(start >= 0.0)) return 0;
-  return (int)(start < (double)(size - win) ? start : (double)(size - win));
+  /* floor(c - (win - 1) / 2 + 1/2) = floor((floor(2c) + 2 - win) / 2), in integers */
+  int finite;
+  const int64_t twice = fw_floor_pow2(c, 1, &finite);
+  const int64_t start = fw_floor_half(twice + 2 - win);
+  if (!finite) return c > 0.0 ? size - win : 0; /* +inf clamps high, as floor() would */
+  if (start < 0) return 0;
+  return (int)(start < size - win ? start : size - win);
 }
 
 static void window_top_left(const fw_fmepf *t, const hal_frame *f, double cx, double cy, int *x0, int *y0) {
@@ -139,17 +142,19 @@ static void window_top_left(const fw_fmepf *t, const hal_frame *f, double cx, do
 static float weighted_centroid(const fw_fmepf *t, const hal_frame *f, int x0, int y0, int w, int h, float *cx,
                                float *cy) {
   weighted_centroid_result r;
-  int b;
-  for (b = 0; b < FW_HIST_BINS; ++b) S.fg_q15[b] = (uint16_t)to_fixed(t->fg_weight[b], Q15, 0.0, Q15);
-  if (weighted_centroid_cn(f->uyvy, (int)f->pitch_bytes, x0, y0, w, h, BIN_SHIFT, S.fg_q15, &r) != 0) {
+  if (weighted_centroid_cn(f->uyvy, (int)f->pitch_bytes, x0, y0, w, h, BIN_SHIFT, t->fg_q15, &r) != 0) {
     *cx = (float)x0 + 0.5f * (float)(w - 1);
     *cy = (float)y0 + 0.5f * (float)(h - 1);
     return 0.0f;
   }
-  *cx = (float)(r.cx_q16 / Q16);
-  *cy = (float)(r.cy_q16 / Q16);
-  return (float)(r.total / Q15);
+  *cx = fw_float_of_fixed(r.cx_q16, Q16_BITS);
+  *cy = fw_float_of_fixed(r.cy_q16, Q16_BITS);
+  return fw_float_of_fixed(r.total, Q15_BITS);
 }
+
+/* A particle's rho in Q15 as particle_weights takes it, [0, 32767] (the fixed engine converts the
+ * float rho = q / 2^15 back with the same clamp: no float in between). */
+static int16_t rho_of(int32_t q15) { return (int16_t)(q15 < 0 ? 0 : q15 > 32767 ? 32767 : q15); }
 
 /* rho of the window at (x0, y0), Q15; -1 when the kernels cannot take it. */
 static int32_t window_rho_q15(const fw_fmepf *t, const hal_frame *f, int x0, int y0) {
@@ -162,11 +167,10 @@ static int32_t window_rho_q15(const fw_fmepf *t, const hal_frame *f, int x0, int
 static void weigh_particles(fw_fmepf *t, float inv_two_sigma_sq) {
   int i;
   for (i = 0; i < t->n; ++i) {
-    S.rho_q15[i] = (int16_t)to_fixed(S.rho[i], Q15, 0.0, 32767.0);
     S.w_q31[i] = to_q31(t->w[i]);
   }
-  particle_weights(S.rho_q15, t->n, to_fixed(inv_two_sigma_sq, 256.0, 0.0, 32767.0), S.w_q31);
-  for (i = 0; i < t->n; ++i) t->w[i] = (float)(S.w_q31[i] / Q31);
+  particle_weights(S.rho_q15, t->n, to_fixed(inv_two_sigma_sq, Q8_BITS, 0, 32767), S.w_q31);
+  for (i = 0; i < t->n; ++i) t->w[i] = fw_float_of_fixed(S.w_q31[i], Q31_BITS);
 }
 
 /* ---- Step 1 ----------------------------------------------------------------------------------- */
@@ -218,7 +222,8 @@ static void learn_model(fw_fmepf *t, const hal_frame *f, double cx, double cy) {
   for (b = 0; b < FW_HIST_BINS; ++b) {
     const double p = S.hist[b] / tt, s = ts > 0.0 ? S.ring[b] / ts : 0.0;
     const double wb = p > 0.0 ? 1.0 - 3.0 * s / p : 0.0;
-    t->fg_weight[b] = (float)(wb > 0.0 ? wb : 0.0);
+    const float weight = (float)(wb > 0.0 ? wb : 0.0);
+    t->fg_q15[b] = (uint16_t)to_fixed(weight, Q15_BITS, 0, Q15_ONE); /* once per model, not per centroid */
   }
   sum = tt;
   for (b = 0; b < FW_HIST_BINS; ++b) S.model[b] = sum > 0.0 ? (float)(S.hist[b] / sum) : S.hist[b];
@@ -228,7 +233,8 @@ static void learn_model(fw_fmepf *t, const hal_frame *f, double cx, double cy) {
 
 int fw_fmepf_init(fw_fmepf *t, const hal_frame *frame, double cx, double cy, double w, double h, int particles,
                   double min_score, uint64_t seed) {
-  const long ww = (long)floor(w + 0.5), wh = (long)floor(h + 0.5); /* lround for w, h >= 0 (C89) */
+  const long ww = (long)fw_round_pow2(w, 0, 0, FW_FMEPF_MAX_WINDOW + 1); /* lround for w, h >= 0 (C89) */
+  const long wh = (long)fw_round_pow2(h, 0, 0, FW_FMEPF_MAX_WINDOW + 1);
   t->ready = 0;
   t->win_w = ww > 2 ? (int)ww : 2;
   t->win_h = wh > 2 ? (int)wh : 2;
@@ -266,27 +272,27 @@ static void weighted_mean(const fw_fmepf *t, float *mx, float *my) {
   *my = y;
 }
 
-static float weighted_speed(const fw_fmepf *t) {
-  float x = 0.0f, y = 0.0f;
-  int i;
-  for (i = 0; i < t->n; ++i) {
-    x += t->w[i] * t->vx[i];
-    y += t->w[i] * t->vy[i];
-  }
-  return (float)sqrt(x * x + y * y);
-}
+/* What 4a reads of the propagated cloud: its weighted mean, standard deviations and mean speed.
+ * Computed once per frame (the cloud does not move while the ROI widens). sqrtf of a float is
+ * (float)sqrt((double)x) exactly (both correctly rounded), so these are the reference's values. */
+typedef struct cloud_stats {
+  float mx, my, sx, sy, speed;
+} cloud_stats;
 
-static void weighted_std(const fw_fmepf *t, float *sx, float *sy) {
-  float mx, my, x = 0.0f, y = 0.0f;
+static void cloud_statistics(const fw_fmepf *t, cloud_stats *c) {
+  float x = 0.0f, y = 0.0f, vx = 0.0f, vy = 0.0f;
   int i;
-  weighted_mean(t, &mx, &my);
+  weighted_mean(t, &c->mx, &c->my);
   for (i = 0; i < t->n; ++i) {
-    const float dx = t->x[i] - mx, dy = t->y[i] - my;
+    const float dx = t->x[i] - c->mx, dy = t->y[i] - c->my;
     x += t->w[i] * (dx * dx);
     y += t->w[i] * (dy * dy);
+    vx += t->w[i] * t->vx[i];
+    vy += t->w[i] * t->vy[i];
   }
-  *sx = (float)sqrt(x);
-  *sy = (float)sqrt(y);
+  c->sx = sqrtf(x);
+  c->sy = sqrtf(y);
+  c->speed = sqrtf(vx * vx + vy * vy);
 }
 
 /* ---- Steps 2, 4a ------------------------------------------------------------------------------ */
@@ -300,22 +306,19 @@ static void propagate(fw_fmepf *t) {
   planes[3] = t->vy;
   rng64_skip_gaussians(&t->rng, 4 * t->n); /* the reference's float draws (its kernels ignore them) */
   for (p = 0; p < 4; ++p)
-    for (i = 0; i < t->n; ++i) S.q16[p][i] = to_fixed(planes[p][i], Q16, -2147483648.0, 2147483647.0);
-  propagate_cv(S.q16[0], S.q16[1], S.q16[2], S.q16[3], t->n, to_fixed(TUNING_SIGMA_POS_PX, 256.0, 0.0, 32767.0),
-               to_fixed(TUNING_SIGMA_VEL_PX, 256.0, 0.0, 32767.0), &t->noise_state);
+    for (i = 0; i < t->n; ++i) S.q16[p][i] = to_fixed(planes[p][i], Q16_BITS, INT32_MIN, INT32_MAX);
+  propagate_cv(S.q16[0], S.q16[1], S.q16[2], S.q16[3], t->n, to_fixed(TUNING_SIGMA_POS_PX, Q8_BITS, 0, 32767),
+               to_fixed(TUNING_SIGMA_VEL_PX, Q8_BITS, 0, 32767), &t->noise_state);
   for (p = 0; p < 4; ++p)
-    for (i = 0; i < t->n; ++i) planes[p][i] = (float)(S.q16[p][i] / Q16);
+    for (i = 0; i < t->n; ++i) planes[p][i] = fw_float_of_fixed(S.q16[p][i], Q16_BITS);
 }
 
-static void region_of_interest(const fw_fmepf *t, const hal_frame *f, float scale, int *rx, int *ry, int *rw,
-                               int *rh) {
-  float mx, my, sx, sy, margin, half_x, half_y;
+static void region_of_interest(const fw_fmepf *t, const hal_frame *f, const cloud_stats *c, float scale, int *rx,
+                               int *ry, int *rw, int *rh) {
+  const float mx = c->mx, my = c->my, sx = c->sx * TUNING_FMEPF_CLOUD_SIGMAS, sy = c->sy * TUNING_FMEPF_CLOUD_SIGMAS;
+  float margin, half_x, half_y;
   int lo_x, lo_y, hi_x, hi_y;
-  weighted_mean(t, &mx, &my);
-  weighted_std(t, &sx, &sy);
-  sx *= TUNING_FMEPF_CLOUD_SIGMAS;
-  sy *= TUNING_FMEPF_CLOUD_SIGMAS;
-  margin = TUNING_FMEPF_MIN_MARGIN_PX + TUNING_FMEPF_VELOCITY_GAIN * weighted_speed(t) +
+  margin = TUNING_FMEPF_MIN_MARGIN_PX + TUNING_FMEPF_VELOCITY_GAIN * c->speed +
            TUNING_FMEPF_MISS_GROWTH_PX * (float)t->misses;
   if (t->age < TUNING_FMEPF_ACQUIRE_FRAMES) margin += TUNING_FMEPF_ACQUIRE_MARGIN_PX;
   margin = minf(margin * scale, TUNING_FMEPF_MAX_MARGIN_PX);
@@ -349,7 +352,7 @@ static roi_match_result match_roi(fw_fmepf *t, const hal_frame *f, uint8_t *l2, 
   *positions = (uint32_t)nx * (uint32_t)ny;
   for (i = 0; i < t->n; ++i) {
     window_top_left(t, f, t->x[i], t->y[i], &S.x0[i], &S.y0[i]);
-    S.rho[i] = -1.0f;
+    S.rho_q15[i] = -1; /* not in a band (yet) */
   }
   /* The ROI into L2 by EDMA when it fits the window buffer (always, but for widened ROIs); else
    * the kernels read it in DDR2. x from an even pixel, so the copy starts on a UYVY pair. */
@@ -374,7 +377,7 @@ static roi_match_result match_roi(fw_fmepf *t, const hal_frame *f, uint8_t *l2, 
     if (part.acc > best.acc) best = part;
     for (i = 0; i < t->n; ++i) {
       const int px = S.x0[i] - t->roi_x, py = S.y0[i] - t->roi_y - py0;
-      if (px >= 0 && px < nx && py >= 0 && py < rows) S.rho[i] = (float)(fw_score_map[py * nx + px] / Q15);
+      if (px >= 0 && px < nx && py >= 0 && py < rows) S.rho_q15[i] = rho_of(fw_score_map[py * nx + px]);
     }
   }
   if (best.acc < 0) best.acc = 0;
@@ -386,9 +389,9 @@ static uint32_t rho_outside_roi(const fw_fmepf *t, const hal_frame *f) {
   uint32_t outside = 0;
   int i;
   for (i = 0; i < t->n; ++i)
-    if (S.rho[i] < 0.0f) {
+    if (S.rho_q15[i] < 0) {
       const int32_t r = window_rho_q15(t, f, S.x0[i], S.y0[i]);
-      S.rho[i] = r < 0 ? 0.0f : (float)(r / Q15);
+      S.rho_q15[i] = rho_of(r < 0 ? 0 : r);
       ++outside;
     }
   return outside;
@@ -419,17 +422,17 @@ static void reform_around(fw_fmepf *t, double mx, double my) {
     S.tmp[i] = dx * dx + dy * dy;
     nearest = minf(nearest, S.tmp[i]);
   }
-  if ((float)sqrt(nearest) > TUNING_FMEPF_RESEED_GATE_PX) {
+  if (nearest > TUNING_FMEPF_RESEED_GATE_PX * TUNING_FMEPF_RESEED_GATE_PX) { /* sqrt(nearest) > gate */
     reseed(t, (float)mx, (float)my, (float)(mx - t->cx), (float)(my - t->cy));
     return;
   }
   inv_two_sigma_sq = 1.0f / (2.0f * TUNING_FMEPF_MATCH_SIGMA_PX * TUNING_FMEPF_MATCH_SIGMA_PX);
   for (i = 0; i < t->n; ++i) {
-    S.d2_q8[i] = to_fixed(S.tmp[i], 256.0, 0.0, 2147483647.0);
+    S.d2_q8[i] = to_fixed(S.tmp[i], Q8_BITS, 0, INT32_MAX);
     S.w_q31[i] = to_q31(t->w[i]);
   }
-  distance_weights_cn(S.d2_q8, t->n, (uint32_t)to_fixed(inv_two_sigma_sq, 4096.0, 0.0, 65535.0), S.w_q31);
-  for (i = 0; i < t->n; ++i) t->w[i] = (float)(S.w_q31[i] / Q31);
+  distance_weights_cn(S.d2_q8, t->n, (uint32_t)to_fixed(inv_two_sigma_sq, Q12_BITS, 0, 65535), S.w_q31);
+  for (i = 0; i < t->n; ++i) t->w[i] = fw_float_of_fixed(S.w_q31[i], Q31_BITS);
 }
 
 /* ---- Step 5 ----------------------------------------------------------------------------------- */
@@ -442,14 +445,21 @@ static void resample(fw_fmepf *t) {
   planes[1] = t->y;
   planes[2] = t->vx;
   planes[3] = t->vy;
-  u0 = (uint16_t)clampd(floor(fw_rng64_uniform(&t->rng) * Q16), 0.0, 65535.0);
+  { /* floor(u * 2^16) in [0, 65535] */
+    int finite;
+    const int64_t u = fw_floor_pow2(fw_rng64_uniform(&t->rng), Q16_BITS, &finite);
+    u0 = (uint16_t)(u < 0 ? 0 : u > 65535 ? 65535 : u);
+  }
   for (j = 0; j < t->n; ++j) S.w_q31[j] = to_q31(t->w[j]);
   resample_q31(S.w_q31, t->n, &u0, 0, S.parent);
   for (p = 0; p < 4; ++p) {
     memcpy(S.tmp, planes[p], (size_t)t->n * sizeof(float));
     for (j = 0; j < t->n; ++j) planes[p][j] = S.tmp[S.parent[j]];
   }
-  for (j = 0; j < t->n; ++j) t->w[j] = 1.0f / (float)t->n;
+  {
+    const float uniform = 1.0f / (float)t->n; /* one division, not one per particle */
+    for (j = 0; j < t->n; ++j) t->w[j] = uniform;
+  }
 }
 
 /* ---- one frame -------------------------------------------------------------------------------- */
@@ -457,6 +467,7 @@ static void resample(fw_fmepf *t) {
 fw_fmepf_result fw_fmepf_update(fw_fmepf *t, const hal_frame *f, uint8_t *l2, uint32_t l2_bytes) {
   fw_fmepf_result result;
   roi_match_result match;
+  cloud_stats cloud;
   float score = 0.0f, scale = 1.0f, inv_two_sigma_sq;
   uint32_t positions = 0, tried = 0;
   int pass;
@@ -466,20 +477,21 @@ fw_fmepf_result fw_fmepf_update(fw_fmepf *t, const hal_frame *f, uint8_t *l2, ui
   result.valid = 0;
   if (!t->ready || f->width < t->win_w || f->height < t->win_h) return result;
   propagate(t); /* Step 2 */
+  cloud_statistics(t, &cloud);
   hal_work_done(HAL_WORK_PROPAGATION, (uint32_t)t->n, 0);
   for (pass = 0;; ++pass) { /* 4a-4b, widened while weak or on the ROI's inner border */
     int wx, wy, ww, wh, on_inner_border;
     float rho;
-    region_of_interest(t, f, scale, &t->roi_x, &t->roi_y, &t->roi_w, &t->roi_h);
+    region_of_interest(t, f, &cloud, scale, &t->roi_x, &t->roi_y, &t->roi_w, &t->roi_h);
     match = match_roi(t, f, l2, l2_bytes, &positions); /* also Step 3's rho of the particles in this ROI */
     tried += positions;
-    rho = (float)(match.rho_q15 / Q15);
+    rho = fw_float_of_fixed(match.rho_q15, Q15_BITS);
     score = minf(rho, minf(1.0f, foreground_ratio_uncapped(t, f, match.x0, match.y0)));
     on_inner_border = (match.x0 == t->roi_x && t->roi_x > 0) || (match.y0 == t->roi_y && t->roi_y > 0) ||
                       (match.x0 == t->roi_x + t->roi_w - t->win_w && t->roi_x + t->roi_w < f->width) ||
                       (match.y0 == t->roi_y + t->roi_h - t->win_h && t->roi_y + t->roi_h < f->height);
     if ((score >= t->min_score && !on_inner_border) || pass >= TUNING_FMEPF_MAX_EXPANSIONS) break;
-    region_of_interest(t, f, 1e6f, &wx, &wy, &ww, &wh);
+    region_of_interest(t, f, &cloud, 1e6f, &wx, &wy, &ww, &wh);
     if (wx == t->roi_x && wy == t->roi_y && ww == t->roi_w && wh == t->roi_h) break;
     scale *= TUNING_FMEPF_EXPANSION_FACTOR;
   }
@@ -502,7 +514,7 @@ fw_fmepf_result fw_fmepf_update(fw_fmepf *t, const hal_frame *f, uint8_t *l2, ui
       double nx, ny;
       window_top_left(t, f, cx, cy, &wx, &wy);
       refine_centre(t, f, wx, wy, TUNING_FMEPF_CENTROID_GROW_PX, &nx, &ny);
-      settled = sqrt((nx - cx) * (nx - cx) + (ny - cy) * (ny - cy)) < 0.05;
+      settled = (nx - cx) * (nx - cx) + (ny - cy) * (ny - cy) < 0.05 * 0.05; /* moved < 0.05 px */
       cx = nx;
       cy = ny;
       if (settled) break;

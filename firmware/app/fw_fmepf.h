@@ -70,7 +70,7 @@ typedef struct fw_fmepf {
   int has_kernels;          /* noise_state initialised (the reference creates its kernels once) */
   fw_rng64 rng;
   float fg_total_init;
-  float fg_weight[FW_HIST_BINS];
+  uint16_t fg_q15[FW_HIST_BINS]; /* the foreground bin weights in Q15, as weighted_centroid_cn takes them */
   int16_t model_q15[FW_HIST_BINS];
   float x[FW_MAX_PARTICLES], y[FW_MAX_PARTICLES], vx[FW_MAX_PARTICLES], vy[FW_MAX_PARTICLES];
   float w[FW_MAX_PARTICLES];

@@ -3,6 +3,7 @@
 #include "firmware/app/fw_fmepf.h"
 #include "firmware/app/fw_ml.h"
 #include "firmware/app/fw_platform.h"
+#include "firmware/app/fw_round.h"
 #include "firmware/app/fw_feature_shift.h"
 #include "firmware/hal/hal.h"
 #include "tuning/omninav_tuning.h"
@@ -118,7 +119,7 @@ static void predict(uint32_t frame_index) {
   frames = (double)(frame_index - fw_last_fix_frame);
   p.x = fw_last_fix.x + fw_velocity.x * frames;
   p.y = fw_last_fix.y + fw_velocity.y * frames;
-  p.theta = atan2(sin(fw_last_fix.theta + fw_velocity.theta * frames), cos(fw_last_fix.theta + fw_velocity.theta * frames));
+  p.theta = fw_ml_wrap(fw_last_fix.theta + fw_velocity.theta * frames);
   fw_predicted.any = 1;
   for (l = 0; l < fw_config.landmark_count; ++l)
     fw_predicted.listed[l] =
@@ -197,7 +198,7 @@ static fw_blob fw_blobs[FW_RECOGNIZER_MAX_DETECTIONS];
  * [TUNING_MIN_WINDOW_PX, tuning.roi_px] (multi_landmark_tracker.cpp, start). */
 static double window_side(double size_px) {
   double side = TUNING_WINDOW_PER_BLOB_SIZE * size_px;
-  side = side >= 0.0 ? floor(side + 0.5) : -floor(-side + 0.5); /* std::round */
+  side = (double)fw_round_half_away(side); /* std::round */
   if (side < TUNING_MIN_WINDOW_PX) side = TUNING_MIN_WINDOW_PX;
   if (side > fw_config.tuning.roi_px) side = fw_config.tuning.roi_px;
   return side;
@@ -245,10 +246,11 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
     const int reach = (int)ceil(TUNING_IDENTITY_GATE_PX) + fw_config.tuning.roi_px;
     for (l = 0; l < fw_config.landmark_count; ++l) {
       fw_rect gate;
+      int finite;
       if (fw_config.landmarks[l].color != colour || has_track(l)) continue;
       if (fw_states[l].status == FW_TRACK_OUTSIDE && fw_predicted.any) continue;
-      gate.x = (int)floor(fw_predicted.u[l]) - reach;
-      gate.y = (int)floor(fw_predicted.v[l]) - reach;
+      gate.x = (int)fw_floor_pow2(fw_predicted.u[l], 0, &finite) - reach; /* predicted: finite */
+      gate.y = (int)fw_floor_pow2(fw_predicted.v[l], 0, &finite) - reach;
       gate.w = gate.h = 2 * reach + 1;
       if (area.w > 0 && area.h > 0) { /* the bounding box of both (cv::Rect |) */
         const int x1 = area.x < gate.x ? area.x : gate.x, y1 = area.y < gate.y ? area.y : gate.y;
@@ -415,7 +417,7 @@ static void localize(const hal_frame *frame) {
       const double frames = (double)(frame->index - fw_last_fix_frame);
       fw_velocity.x = (fix.x - fw_last_fix.x) / frames;
       fw_velocity.y = (fix.y - fw_last_fix.y) / frames;
-      fw_velocity.theta = atan2(sin(fix.theta - fw_last_fix.theta), cos(fix.theta - fw_last_fix.theta)) / frames;
+      fw_velocity.theta = fw_ml_wrap(fix.theta - fw_last_fix.theta) / frames;
     }
     fw_last_fix = fix;
     fw_last_fix_frame = frame->index;
@@ -423,7 +425,7 @@ static void localize(const hal_frame *frame) {
   }
   fw_pose.frame_index = frame->index;
   fw_pose.time_ms = frame->time_ms;
-  hal_work_done(HAL_WORK_LOCALIZE, n_gated, 0);
+  hal_work_done(HAL_WORK_LOCALIZE, n_gated, fw_ml_take_evaluations());
 }
 
 int fw_process_frame(void) {

@@ -7,11 +7,34 @@
 
 #define FW_PI 3.14159265358979323846
 #define MAX_ITERATIONS 100     /* ml_estimator.cpp */
-#define STEP_TOLERANCE 1e-12   /* m and rad */
+/* Converged when a step is below 1e-9 (m and rad), or an accepted step below 1e-7 (the next would
+ * be ~1e-14, the iteration being quadratic there). The reference goes on to 1e-12 / 1e-10, which
+ * costs the firmware rejected steps at the rounding level, each a projection of every landmark in
+ * the RTS; either stops a million times below the pose frame's 1 mm and 0.01 deg. */
+#define STEP_TOLERANCE 1e-9
+#define SMALL_ACCEPTED_STEP 1e-7
 
-static double wrap(double a) { return atan2(sin(a), cos(a)); }
+/* Landmark projections with their Jacobian since the last fw_ml_take_evaluations (the budget
+ * model charges the double arithmetic of each, fw_ml.h). */
+static uint32_t fw_ml_evaluations;
+
+uint32_t fw_ml_take_evaluations(void) {
+  const uint32_t n = fw_ml_evaluations;
+  fw_ml_evaluations = 0;
+  return n;
+}
 
 static int is_finite(double v) { return v == v && v - v == 0.0; }
+
+/* (-pi, pi] by whole turns, no trig (atan2(sin a, cos a) cost three RTS calls; the two agree to
+ * rounding). Non-finite stays non-finite (NaN), as atan2 gives. */
+double fw_ml_wrap(double a) {
+  if (!is_finite(a)) return a - a;
+  if (a > 64.0 * FW_PI || a < -64.0 * FW_PI) a = fmod(a, 2.0 * FW_PI);
+  while (a > FW_PI) a -= 2.0 * FW_PI;
+  while (a <= -FW_PI) a += 2.0 * FW_PI;
+  return a;
+}
 
 /* ---- the equidistant camera (algo/camera/equidistant_fisheye.cpp) ---------------------------- */
 
@@ -21,10 +44,15 @@ static double max_off_axis_rad(const fw_camera *c) {
   return (c->fov_deg > 0.0 ? c->fov_deg : 360.0) * 0.5 * FW_PI / 180.0;
 }
 
-static int project_ray(const fw_camera *c, const double ray[3], double *u, double *v) {
+/* The pixel of a vehicle-frame ray; *rho_out, *omega_out: its distance from the axis and its angle
+ * off the axis. */
+static int project_ray(const fw_camera *c, const double ray[3], double *u, double *v, double *rho_out,
+                       double *omega_out) {
   const double rho = sqrt(ray[0] * ray[0] + ray[1] * ray[1]);
   const double omega = atan2(rho, ray[2]);
   double r, cos_az, sin_az;
+  *rho_out = rho;
+  *omega_out = omega;
   if (!is_finite(ray[0]) || !is_finite(ray[1]) || !is_finite(ray[2]) || ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2] == 0.0)
     return 0;
   if (omega > max_off_axis_rad(c)) return 0;
@@ -36,65 +64,109 @@ static int project_ray(const fw_camera *c, const double ray[3], double *u, doubl
   return 1;
 }
 
-/* The unit ray of a pixel; 0 beyond the lens's field of view. */
-static int unproject(const fw_camera *c, double u, double v, double ray[3]) {
-  const double du = u - c->cx, dv = (v - c->cy) / c->aspect;
-  const double r = sqrt(du * du + dv * dv), omega = r / k_px_per_rad(c);
-  double s;
-  if (!is_finite(u) || !is_finite(v) || omega > max_off_axis_rad(c) + 1e-12) return 0;
+/* The pixel's angle off the optical axis (Eq. 8 inverted: omega = r / k), with its radius r and the
+ * image-plane offsets (dv already divided by the aspect); no trig. */
+static double off_axis_of_pixel(const fw_camera *c, double u, double v, double *du, double *dv, double *r) {
+  *du = u - c->cx;
+  *dv = (v - c->cy) / c->aspect;
+  *r = sqrt(*du * *du + *dv * *dv);
+  return *r / k_px_per_rad(c);
+}
+
+/* The unit ray of a pixel; 0 beyond the lens's field of view. *omega: its angle off the axis. */
+static int unproject(const fw_camera *c, double u, double v, double ray[3], double *omega) {
+  double du, dv, r, s;
+  if (!is_finite(u) || !is_finite(v)) return 0;
+  *omega = off_axis_of_pixel(c, u, v, &du, &dv, &r);
+  if (*omega > max_off_axis_rad(c) + 1e-12) return 0;
   if (r == 0.0) {
     ray[0] = ray[1] = 0.0;
     ray[2] = 1.0;
     return 1;
   }
-  s = sin(omega);
+  s = sin(*omega);
   ray[0] = s * (-dv / r);
   ray[1] = s * ((c->mirror ? 1.0 : -1.0) * du / r);
-  ray[2] = cos(omega);
+  ray[2] = cos(*omega);
   return 1;
 }
 
-static double off_axis(const double ray[3]) { return atan2(sqrt(ray[0] * ray[0] + ray[1] * ray[1]), ray[2]); }
-
 int fw_ml_usable_pixel(const fw_camera *c, double u, double v) {
-  double ray[3];
+  double du, dv, r, omega;
   if (!is_finite(u) || !is_finite(v) || u < 0 || v < 0 || u > c->width - 1 || v > c->height - 1) return 0;
-  return unproject(c, u, v, ray) && off_axis(ray) * 180.0 / FW_PI <= c->max_off_axis_deg;
+  omega = off_axis_of_pixel(c, u, v, &du, &dv, &r); /* = the unprojected ray's off-axis angle */
+  return omega <= max_off_axis_rad(c) + 1e-12 && omega * 180.0 / FW_PI <= c->max_off_axis_deg;
+}
+
+/* A pose with the cosine and sine of its heading, computed once for every landmark seen from it. */
+typedef struct rotated_pose {
+  fw_ml_pose p;
+  double ct, st;
+} rotated_pose;
+
+static void rotate(const fw_ml_pose *p, rotated_pose *r) {
+  r->p = *p;
+  r->ct = cos(p->theta);
+  r->st = sin(p->theta);
 }
 
 /* The landmark's ray in the vehicle frame from the pose (pose_projection.cpp, landmark_ray). */
-static void landmark_ray(const fw_camera *c, const fw_ml_pose *p, const fw_landmark *l, double ray[3]) {
-  const double ct = cos(p->theta), st = sin(p->theta), dx = l->x_m - p->x, dy = l->y_m - p->y;
-  ray[0] = ct * dx + st * dy; /* R(theta)^T (P - t) */
-  ray[1] = -st * dx + ct * dy;
+static void landmark_ray(const fw_camera *c, const rotated_pose *p, const fw_landmark *l, double ray[3]) {
+  const double dx = l->x_m - p->p.x, dy = l->y_m - p->p.y;
+  ray[0] = p->ct * dx + p->st * dy; /* R(theta)^T (P - t) */
+  ray[1] = -p->st * dx + p->ct * dy;
   ray[2] = l->z_m - c->lens_height_m;
 }
 
 int fw_ml_project(const fw_camera *c, const fw_ml_pose *p, const fw_landmark *l, double *u, double *v) {
-  double ray[3];
-  landmark_ray(c, p, l, ray);
-  if (!project_ray(c, ray, u, v)) return 0;
+  rotated_pose rp;
+  double ray[3], rho, omega;
+  rotate(p, &rp);
+  landmark_ray(c, &rp, l, ray);
+  if (!project_ray(c, ray, u, v, &rho, &omega)) return 0;
   return !(*u < -0.5 || *v < -0.5 || *u > c->width - 0.5 || *v > c->height - 0.5);
 }
 
-/* d pixel / d (x, y, theta) by central differences (steps 1e-6 m, 1e-6 m, 1e-7 rad). */
-static int jacobian(const fw_camera *c, const fw_ml_pose *p, const fw_landmark *l, double j[2][3]) {
-  static const double steps[3] = {1e-6, 1e-6, 1e-7};
-  int k;
-  for (k = 0; k < 3; ++k) {
-    fw_ml_pose plus = *p, minus = *p;
-    double ray[3], u1, v1, u0, v0;
-    double *pp = k == 0 ? &plus.x : k == 1 ? &plus.y : &plus.theta;
-    double *mm = k == 0 ? &minus.x : k == 1 ? &minus.y : &minus.theta;
-    *pp += steps[k];
-    *mm -= steps[k];
-    landmark_ray(c, &plus, l, ray);
-    if (!project_ray(c, ray, &u1, &v1)) return 0;
-    landmark_ray(c, &minus, l, ray);
-    if (!project_ray(c, ray, &u0, &v0)) return 0;
-    j[0][k] = (u1 - u0) / (2.0 * steps[k]);
-    j[1][k] = (v1 - v0) / (2.0 * steps[k]);
+/* The pixel of a landmark and d pixel / d (x, y, theta), analytically (the reference takes central
+ * differences, which cost the firmware 6 more projections, 24 RTS transcendentals, per landmark):
+ * with the ray a = R(theta)^T (P - t), rho = |a_xy|, omega = atan2(rho, a_z), g = omega / rho,
+ *   u = cx -+ k g a_y,  v = cy - aspect k g a_x          (project_ray, Eq. 8 with f = k omega)
+ *   dg/da_i = g' a_i / rho,  g' = (rho omega' - omega) / rho^2,  omega' = a_z / (rho^2 + a_z^2)
+ *   da/dx = (-ct, st),  da/dy = (-st, -ct),  da/dtheta = (a_y, -a_x).
+ * Above the lens (rho -> 0): g -> 1 / a_z, g' -> 0. Counted, besides the projection's sqrt and
+ * atan2: ~35 double operations for the projection, ~50 for the Jacobian, ~55 where linearize sums
+ * it into the normal equations (systemc_model: localize_double_ops_per_evaluation). */
+static int project_with_jacobian(const fw_camera *c, const rotated_pose *p, const fw_landmark *l, double *u, double *v,
+                                 double j[2][3]) {
+  const double side = c->mirror ? 1.0 : -1.0, k = k_px_per_rad(c);
+  double a[3], rho, omega, g, gp, du_da[2], dv_da[2], da[3][2];
+  int q;
+  landmark_ray(c, p, l, a);
+  if (!project_ray(c, a, u, v, &rho, &omega)) return 0;
+  if (rho > 1e-9 * (a[2] > 0.0 ? a[2] : -a[2])) {
+    g = omega / rho;
+    gp = (rho * a[2] / (rho * rho + a[2] * a[2]) - omega) / (rho * rho);
+  } else {
+    if (!(a[2] > 0.0)) return 0; /* on the axis behind the lens: no projection to differentiate */
+    g = 1.0 / a[2];
+    gp = 0.0;
   }
+  /* u = cx + side k g a_y, v = cy - aspect k g a_x */
+  du_da[0] = side * k * (rho > 0.0 ? gp * a[0] / rho * a[1] : 0.0);
+  du_da[1] = side * k * (g + (rho > 0.0 ? gp * a[1] / rho * a[1] : 0.0));
+  dv_da[0] = -c->aspect * k * (g + (rho > 0.0 ? gp * a[0] / rho * a[0] : 0.0));
+  dv_da[1] = -c->aspect * k * (rho > 0.0 ? gp * a[1] / rho * a[0] : 0.0);
+  da[0][0] = -p->ct;
+  da[0][1] = p->st;
+  da[1][0] = -p->st;
+  da[1][1] = -p->ct;
+  da[2][0] = a[1];
+  da[2][1] = -a[0];
+  for (q = 0; q < 3; ++q) {
+    j[0][q] = du_da[0] * da[q][0] + du_da[1] * da[q][1];
+    j[1][q] = dv_da[0] * da[q][0] + dv_da[1] * da[q][1];
+  }
+  ++fw_ml_evaluations;
   return 1;
 }
 
@@ -112,7 +184,7 @@ static int measure(const fw_site *s, const fw_observation *obs, int n, measured 
   if (n < 2) return POSE_STATUS_TOO_FEW_LANDMARKS;
   for (i = 0; i < n; ++i) {
     const fw_landmark *l;
-    double du, dv;
+    double du, dv, omega;
     if (!is_finite(obs[i].u) || !is_finite(obs[i].v) || obs[i].landmark >= s->landmark_count) return POSE_STATUS_NOT_CONVERGED;
     for (j = 0; j < i; ++j)
       if (obs[j].landmark == obs[i].landmark) return POSE_STATUS_DEGENERATE_GEOMETRY;
@@ -120,9 +192,9 @@ static int measure(const fw_site *s, const fw_observation *obs, int n, measured 
     if (!(l->z_m > s->camera.lens_height_m)) return POSE_STATUS_DEGENERATE_GEOMETRY;
     du = obs[i].u - s->camera.cx;
     dv = obs[i].v - s->camera.cy;
-    if (sqrt(du * du + dv * dv) < 1e-6) return POSE_STATUS_DEGENERATE_GEOMETRY; /* at the image centre */
-    if (!unproject(&s->camera, obs[i].u, obs[i].v, m[i].ray)) return POSE_STATUS_DEGENERATE_GEOMETRY;
-    if (!(off_axis(m[i].ray) < 0.5 * FW_PI)) return POSE_STATUS_DEGENERATE_GEOMETRY;
+    if (du * du + dv * dv < 1e-12) return POSE_STATUS_DEGENERATE_GEOMETRY; /* at the image centre (1e-6 px) */
+    if (!unproject(&s->camera, obs[i].u, obs[i].v, m[i].ray, &omega)) return POSE_STATUS_DEGENERATE_GEOMETRY;
+    if (!(omega < 0.5 * FW_PI)) return POSE_STATUS_DEGENERATE_GEOMETRY; /* the ray's off-axis angle */
     m[i].landmark = l;
     m[i].u = obs[i].u;
     m[i].v = obs[i].v;
@@ -131,8 +203,8 @@ static int measure(const fw_site *s, const fw_observation *obs, int n, measured 
     for (j = i + 1; j < n; ++j) {
       const double du = m[i].u - m[j].u, dv = m[i].v - m[j].v;
       const double dx = m[i].landmark->x_m - m[j].landmark->x_m, dy = m[i].landmark->y_m - m[j].landmark->y_m;
-      if (sqrt(du * du + dv * dv) < 1e-6) return POSE_STATUS_DEGENERATE_GEOMETRY;
-      if (sqrt(dx * dx + dy * dy) >= 1e-6) one_place = 0;
+      if (du * du + dv * dv < 1e-12) return POSE_STATUS_DEGENERATE_GEOMETRY; /* 1e-6 px apart */
+      if (dx * dx + dy * dy >= 1e-12) one_place = 0;                       /* 1e-6 m apart */
     }
   return one_place ? POSE_STATUS_DEGENERATE_GEOMETRY : POSE_STATUS_OK;
 }
@@ -140,7 +212,7 @@ static int measure(const fw_site *s, const fw_observation *obs, int n, measured 
 /* corrected_closed_form.cpp: the rotation and translation that best carry the vehicle-frame
  * positions (Eq. 10) onto the map's, about their centroids. */
 static int closed_form(const fw_camera *c, const measured *m, int n, fw_ml_pose *p) {
-  double vx[FW_MAX_LANDMARKS], vy[FW_MAX_LANDMARKS], mvx = 0, mvy = 0, mwx = 0, mwy = 0, cross = 0, dot = 0, theta;
+  double vx[FW_MAX_LANDMARKS], vy[FW_MAX_LANDMARKS], mvx = 0, mvy = 0, mwx = 0, mwy = 0, cross = 0, dot = 0, theta, ct, st;
   int i;
   for (i = 0; i < n; ++i) {
     const double scale = (m[i].landmark->z_m - c->lens_height_m) / m[i].ray[2];
@@ -160,11 +232,13 @@ static int closed_form(const fw_camera *c, const measured *m, int n, fw_ml_pose 
     cross += ax * by - ay * bx;
     dot += ax * bx + ay * by;
   }
-  if (sqrt(cross * cross + dot * dot) < 1e-12) return 0;
+  if (cross * cross + dot * dot < 1e-24) return 0; /* |(cross, dot)| < 1e-12 */
   theta = atan2(cross, dot);
-  p->x = mwx - (cos(theta) * mvx - sin(theta) * mvy);
-  p->y = mwy - (sin(theta) * mvx + cos(theta) * mvy);
-  p->theta = wrap(theta);
+  ct = cos(theta);
+  st = sin(theta);
+  p->x = mwx - (ct * mvx - st * mvy);
+  p->y = mwy - (st * mvx + ct * mvy);
+  p->theta = fw_ml_wrap(theta);
   return 1;
 }
 
@@ -175,12 +249,13 @@ typedef struct linearization {
 } linearization;
 
 static int linearize(const fw_camera *c, const measured *m, int n, const fw_ml_pose *p, linearization *lin) {
+  rotated_pose rp;
   int i, a, b;
   memset(lin, 0, sizeof *lin);
+  rotate(p, &rp);
   for (i = 0; i < n; ++i) {
-    double ray[3], u, v, j[2][3], r[2];
-    landmark_ray(c, p, m[i].landmark, ray);
-    if (!project_ray(c, ray, &u, &v) || !jacobian(c, p, m[i].landmark, j)) return 0;
+    double u, v, j[2][3], r[2];
+    if (!project_with_jacobian(c, &rp, m[i].landmark, &u, &v, j)) return 0;
     r[0] = m[i].u - u;
     r[1] = m[i].v - v;
     lin->cost += r[0] * r[0] + r[1] * r[1];
@@ -222,10 +297,12 @@ static int solve3(double a[3][3], const double b[3], double x[3]) {
 /* The Cramer-Rao bound at the pose (crlb.cpp): (sum J^T J / sigma^2)^-1; 0 when singular. */
 static int crlb(const fw_camera *c, const measured *m, int n, const fw_ml_pose *p, double sigma, double cov[3][3]) {
   double f[3][3] = {{0}}, det, biggest = 0.0;
+  rotated_pose rp;
   int i, a, b;
+  rotate(p, &rp);
   for (i = 0; i < n; ++i) {
-    double j[2][3];
-    if (!jacobian(c, p, m[i].landmark, j)) return 0;
+    double j[2][3], u, v;
+    if (!project_with_jacobian(c, &rp, m[i].landmark, &u, &v, j)) return 0;
     for (a = 0; a < 3; ++a)
       for (b = 0; b < 3; ++b) f[a][b] += (j[0][a] * j[0][b] + j[1][a] * j[1][b]) / (sigma * sigma);
   }
@@ -271,13 +348,13 @@ static int ml_fix(const fw_camera *c, const measured *m, int n, double sigma, fw
       }
       candidate.x = pose->x + delta[0];
       candidate.y = pose->y + delta[1];
-      candidate.theta = wrap(pose->theta + delta[2]);
+      candidate.theta = fw_ml_wrap(pose->theta + delta[2]);
       if (linearize(c, m, n, &candidate, &next) && next.cost <= current.cost) {
         *pose = candidate;
         current = next;
         lambda = lambda * 0.1 > 1e-9 ? lambda * 0.1 : 1e-9;
         accepted = 1;
-        if (norm < 1e-10) converged = 1; /* the next step would be below rounding */
+        if (norm < SMALL_ACCEPTED_STEP) converged = 1;
       } else {
         lambda *= 10.0;
       }

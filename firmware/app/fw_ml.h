@@ -7,10 +7,12 @@
  *
  * Arithmetic: double precision as the reference, so both builds give the same pose to rounding.
  * The C64x+ has no FPU: on the chip every double operation is a run-time-support call (~30-100
- * cycles; atan2/sin/cos/sqrt a few hundred). One Levenberg-Marquardt iteration over n landmarks
- * costs 7 n projections (the pose Jacobian by central differences) of ~6 transcendental calls each:
- * ~15 k cycles per landmark and iteration, ~0.5 ms per frame for 4 landmarks and 5 iterations at
- * 600 MHz (the budget model charges HAL_WORK_LOCALIZE per landmark used).
+ * cycles; atan2/sin/cos/sqrt hundreds to thousands). So the trig is done once where it can be: the
+ * heading's cosine and sine once per pose tried (not per landmark), the pose Jacobian analytically
+ * (the reference's central differences would be 6 more projections per landmark), one sqrt and one
+ * atan2 per landmark projection, angle wrapping by whole turns, the off-axis angle of a pixel from
+ * its radius (Eq. 8 inverted) rather than from its unprojected ray. The budget model charges every
+ * libm call, and HAL_WORK_LOCALIZE per landmark used and per projection with Jacobian.
  * No allocation: at most FW_MAX_LANDMARKS observations. */
 #ifndef OMNINAV_FIRMWARE_FW_ML_H
 #define OMNINAV_FIRMWARE_FW_ML_H
@@ -38,6 +40,14 @@ int fw_ml_project(const fw_camera *camera, const fw_ml_pose *pose, const fw_land
 /* The landmark's pixel is inside the usable area (multi_landmark_tracker.cpp, inside_usable_area):
  * on the sensor and at most camera->max_off_axis_deg off axis. */
 int fw_ml_usable_pixel(const fw_camera *camera, double u, double v);
+
+/* An angle wrapped into (-pi, pi] by whole turns (atan2(sin a, cos a) to rounding, without trig). */
+double fw_ml_wrap(double angle);
+
+/* Landmark projections with their pose Jacobian evaluated since the last call (each one is double
+ * arithmetic in the RTS besides its sqrt and atan2: systemc_model charges it per evaluation,
+ * localize_double_ops_per_evaluation). */
+uint32_t fw_ml_take_evaluations(void);
 
 /* The pose from n observations (n <= FW_MAX_LANDMARKS), ml with the consistency guard; fills
  * *report (status POSE_STATUS_*, sigmas from the Cramer-Rao bound at the fix, landmarks used).

@@ -17,4 +17,10 @@
 #define FW_ALIGNED(n)
 #endif
 
+/* sqrtf: C99's; TI's RTS has it, but a strict C89 math.h (the host's C89 check, scripts/firmware.sh)
+ * declares only sqrt. Used where the argument and result are float (single-precision RTS call). */
+#if !defined(__TI_COMPILER_VERSION__) && (!defined(__STDC_VERSION__) || __STDC_VERSION__ < 199901L)
+float sqrtf(float x);
+#endif
+
 #endif

@@ -86,7 +86,7 @@ typedef enum hal_work {
   HAL_WORK_WEIGHTING,       /* items = particles, size = ROI pixels per particle histogram */
   HAL_WORK_ROI_MATCH,       /* items = window positions tried, size = ROI pixels */
   HAL_WORK_RESAMPLING,      /* items = particles */
-  HAL_WORK_LOCALIZE,        /* items = landmarks used */
+  HAL_WORK_LOCALIZE,        /* items = landmarks used, size = landmark projections with Jacobian */
   HAL_WORK_POSE_OUTPUT,     /* items = bytes sent */
   HAL_WORK_CENTROID,        /* FMEPF 4c-4d: items = centroid windows, size = pixels per window */
   HAL_WORK_KINDS

@@ -13,6 +13,7 @@ set(OMNINAV_DM6437_SOURCES
   firmware/app/fw_fmepf.c
   firmware/app/fw_frame_loop.c
   firmware/app/fw_ml.c
+  firmware/app/fw_round.c
   firmware/app/fw_site.c
   firmware/app/pose_frame.c
   firmware/hal/dm6437/hal_dm6437.c
