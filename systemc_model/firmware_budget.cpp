@@ -217,7 +217,7 @@ FirmwareBudgetOutput run_firmware_budget(const FirmwareBudgetConfig& config) {
         {"cpu_mhz", params.cpu_mhz},
         {"ddr2_mhz", params.ddr2_mhz},
         {"capture", "BT.656 PAL field by field into three DDR2 buffers (CCDC registers as the firmware programs them)"},
-        {"pose_output", "polled UART0 (hal_dm6437.c): 16 bytes into the FIFO, wait for THRE, 16 more"},
+        {"pose_output", "UART0 FIFO (hal_dm6437.c): 16 bytes at once, the rest once the FIFO has drained (checked at the work marks and while waiting for the next frame, no busy-wait)"},
         {"latency_definition", "VDINT0 of the frame start that completes a frame to the start bit of its pose's first UART byte"},
         {"parameters", describe_params(params)}}},
       {"frames", frames},

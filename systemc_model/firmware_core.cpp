@@ -266,6 +266,7 @@ void FirmwareCore::run() {
     current_ = nullptr;
     if (last) break;
   }
+  hal_dm6437_uart_flush();  // the last pose's FIFO loads still queued when the run stops
   finished_ = true;
   g_active = nullptr;
 }

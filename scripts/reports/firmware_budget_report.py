@@ -131,7 +131,7 @@ def main():
              "CCDC captures the rendered sequence field by field into DDR2 at 25 frames/s, every EDMA transfer",
              "the firmware programs goes through the EDMA3, DDR2 and L2 models, each kernel call is charged by",
              "the cycle model at its sizes, the other code per work mark from operation counts, every libm",
-             "call at an RTS cost (no FPU on the C64x+), and the pose leaves on the polled UART0. Parameters",
+             "call at an RTS cost (no FPU on the C64x+), and the pose leaves on UART0 through its FIFO without a busy-wait. Parameters",
              "and their sources: `systemc_model/PARAMETERS.md`.", "",
              "### Acceptance, as measured", "",
              "| asked | measured |", "|---|---|",

@@ -72,7 +72,9 @@ TEST_F(BudgetCli, TheModelsUartBytesAreTheHostBuildsAndEveryFrameIsBudgeted) {
   EXPECT_EQ(steady["kernel_calls"]["roi_match"], 2);
   EXPECT_EQ(steady["kernel_calls"]["propagate_cv"], 2);
   EXPECT_EQ(steady["kernel_calls"]["resample_q31"], 2);
-  EXPECT_GT(steady["stalls_us"]["poll_uart"].get<double>(), 1000.0);  // the polled second half of the pose
+  // The pose's second FIFO load goes once the FIFO has drained, without the core spinning on LSR
+  // (it spun ~1330 us per frame before): no UART wait in the frame.
+  EXPECT_FALSE(steady["stalls_us"].contains("poll_uart")) << steady["stalls_us"].dump();
   EXPECT_EQ(b["worst_frame"]["frame"], 0);
   EXPECT_NE(b["worst_frame"]["why"].get<std::string>().find("recognition"), std::string::npos);
   // The firmware's double code is charged call by call (no FPU on the C64x+).

@@ -25,6 +25,7 @@ static uint64_t cycles64(void) {
  * initializers run), so a counter left to the C rule would start from whatever DDR2 held. */
 volatile uint32_t hal_dm6437_work_cycles[HAL_WORK_KINDS];
 static uint32_t work_mark;
+static void uart_service(void);
 
 void hal_work_done(hal_work kind, uint32_t items, uint32_t size) {
   uint32_t now = DM6437_TSCL_READ();
@@ -35,6 +36,7 @@ void hal_work_done(hal_work kind, uint32_t items, uint32_t size) {
   (void)size;
   if ((unsigned)kind < HAL_WORK_KINDS) hal_dm6437_work_cycles[kind] += now - work_mark;
   work_mark = now;
+  uart_service(); /* the rest of a pose frame, once the FIFO has drained */
 }
 
 /* ---- caches ------------------------------------------------------------------------------- */
@@ -123,20 +125,58 @@ static void init_edma(void) {
 
 /* ---- UART0 -------------------------------------------------------------------------------- */
 
+/* Transmit without waiting on the line. hal_uart_write queues the bytes in a ring and loads what
+ * the 16-byte FIFO takes; the rest goes once the FIFO has drained, which is checked at every work
+ * mark of the frame loop (hal_work_done) and while the loop waits for the next frame, and only
+ * after the time the FIFO takes to drain, so LSR is read once per load and the core never spins
+ * on it (a pose frame of 32 bytes is two loads ~1.4 ms apart; the busy-wait this replaces cost
+ * every frame those 1.4 ms). With the FIFO on, THRE means the transmit FIFO is empty (SPRU997). */
+#define TX_RING_BYTES 256u /* a power of two: 8 pose frames */
+static uint8_t tx_ring[TX_RING_BYTES];
+static uint32_t tx_head, tx_tail;  /* free-running: bytes queued, bytes loaded into the FIFO */
+static uint32_t tx_loaded_at;      /* TSCL when the FIFO was last loaded */
+static uint32_t tx_drain_cycles;   /* 15.5 byte times: the 16th byte has left the FIFO for the shifter */
+
+static void uart_service(void) {
+  unsigned n;
+  if (tx_head == tx_tail || DM6437_TSCL_READ() - tx_loaded_at < tx_drain_cycles) return;
+  if (!(DM6437_READ(DM6437_UART_LSR) & DM6437_UART_LSR_THRE)) return;
+  for (n = 0; n < DM6437_UART_FIFO_BYTES && tx_tail != tx_head; ++n)
+    DM6437_WRITE(DM6437_UART_THR, tx_ring[tx_tail++ % TX_RING_BYTES]);
+  tx_loaded_at = DM6437_TSCL_READ();
+}
+
 void hal_uart_write(const uint8_t *bytes, size_t count) {
   while (count > 0) {
-    size_t n = count < DM6437_UART_FIFO_BYTES ? count : DM6437_UART_FIFO_BYTES;
-    /* With the FIFO on, THRE means the transmit FIFO is empty: room for 16 bytes. At 115200 baud
-     * the second half of a 32-byte pose frame waits ~1.4 ms here, 3.5 % of a 40 ms frame. */
+    if (tx_head - tx_tail == TX_RING_BYTES) { /* 8 frames behind the line: wait for it */
+      while (!(DM6437_READ(DM6437_UART_LSR) & DM6437_UART_LSR_THRE)) {
+      }
+      tx_loaded_at -= tx_drain_cycles;
+      uart_service();
+      continue;
+    }
+    tx_ring[tx_head++ % TX_RING_BYTES] = *bytes++;
+    --count;
+  }
+  uart_service();
+}
+
+void hal_dm6437_uart_flush(void) {
+  while (tx_head != tx_tail) {
     while (!(DM6437_READ(DM6437_UART_LSR) & DM6437_UART_LSR_THRE)) {
     }
-    count -= n;
-    while (n-- > 0) DM6437_WRITE(DM6437_UART_THR, *bytes++);
+    tx_loaded_at -= tx_drain_cycles; /* THRE seen: load now */
+    uart_service();
   }
 }
 
 static void init_uart(void) {
   const uint32_t divisor = (DM6437_UART_CLOCK_HZ + 8u * 115200u) / (16u * 115200u);
+  /* one 8N1 byte (10 bits) at the divisor's rate, in CPU cycles */
+  const uint32_t byte_cycles = (uint32_t)((uint64_t)DM6437_CPU_HZ * 10u * 16u * divisor / DM6437_UART_CLOCK_HZ);
+  tx_head = tx_tail = 0; /* .bss is not zeroed at boot (hal_dm6437_work_cycles) */
+  tx_drain_cycles = (DM6437_UART_FIFO_BYTES - 1u) * byte_cycles + byte_cycles / 2u;
+  tx_loaded_at = DM6437_TSCL_READ() - tx_drain_cycles;
   DM6437_WRITE(DM6437_UART_PWREMU_MGMT, 0); /* hold in reset while configuring */
   DM6437_WRITE(DM6437_UART_IER, 0);         /* polled */
   DM6437_WRITE(DM6437_UART_LCR, DM6437_UART_LCR_DLAB);
@@ -204,8 +244,7 @@ int hal_video_wait_frame(hal_frame *frame) {
   for (;;) {
     unsigned next, done;
     uint64_t now, gap;
-    while (!(DM6437_READ(DM6437_INTC_EVTFLAG0) & (1u << DM6437_EVENT_VDINT0))) {
-    }
+    while (!(DM6437_READ(DM6437_INTC_EVTFLAG0) & (1u << DM6437_EVENT_VDINT0))) uart_service();
     DM6437_WRITE(DM6437_INTC_EVTCLR0, 1u << DM6437_EVENT_VDINT0);
     if (DM6437_READ(DM6437_CCDC_SYN_MODE) & DM6437_SYN_MODE_FLDSTAT) {
       /* Second field: its VSYNC latched in_capture again; choose the next frame's buffer now. */

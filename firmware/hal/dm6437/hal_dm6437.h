@@ -18,6 +18,11 @@ extern "C" {
  * the EDMA channels, TSCL, and the CCDC capture. */
 void hal_dm6437_init(void);
 
+/* Waits until every byte hal_uart_write queued has been loaded into the UART0 FIFO (a busy-wait:
+ * for a harness that stops after a last frame, as the SystemC model does; the frame loop itself
+ * never calls it). */
+void hal_dm6437_uart_flush(void);
+
 /* TSCL cycles accumulated per hal_work kind (readable from the debugger). */
 extern volatile uint32_t hal_dm6437_work_cycles[HAL_WORK_KINDS];
 
