@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "dsp_kernels/cycle_model/fmepf_plans.h"
+#include "dsp_kernels/cycle_model/recognition_plans.h"
 #include "dsp_kernels/fmepf/bhattacharyya.h"
 #include "dsp_kernels/fmepf/fmepf_model.h"
 #include "dsp_kernels/fmepf/hist_uv_uyvy.h"
@@ -13,10 +14,13 @@
 #include "dsp_kernels/fmepf/propagate_cv.h"
 #include "dsp_kernels/fmepf/resample_q31.h"
 #include "dsp_kernels/fmepf/roi_match.h"
+#include "dsp_kernels/recognition/box_counts.h"
+#include "dsp_kernels/recognition/class_map_uyvy.h"
 #include "firmware/vector_check/vc_clock.h"
 
 const char *const vc_kernel_names[VC_KERNELS] = {"hist_uv_uyvy", "bhattacharyya", "roi_match",
-                                                 "particle_weights", "resample", "propagate_cv"};
+                                                 "particle_weights", "resample", "propagate_cv",
+                                                 "class_map_uyvy", "box_counts_rows"};
 
 /* ---- the inputs of one call, whatever their source ---------------------------------------- */
 typedef struct call_inputs {
@@ -141,6 +145,34 @@ static unsigned long call_kernel(int k, int intrinsic, const call_inputs *in, ca
       memcpy(s + 4 * n, &state, 4);
       break;
     }
+    case 6: { /* class_map_uyvy: stride x0 y0 w h mask_stride box_u box_v (lo | hi << 8 each) */
+      uint8_t box[4];
+      box[0] = (uint8_t)(in->p[6] & 0xFF);
+      box[1] = (uint8_t)(in->p[6] >> 8);
+      box[2] = (uint8_t)(in->p[7] & 0xFF);
+      box[3] = (uint8_t)(in->p[7] >> 8);
+      out->size = (unsigned long)(in->p[5] * in->p[4]);
+      out->bytes = (unsigned char *)alloc_aligned(out->size);
+      if (!out->bytes) break;
+      t0 = VC_CLOCK();
+      out->status = (intrinsic ? class_map_uyvy : class_map_uyvy_cn)(in->frame, (int)in->p[0], (int)in->p[1],
+                                                                     (int)in->p[2], (int)in->p[3], (int)in->p[4], box,
+                                                                     out->bytes, (int)in->p[5]);
+      cycles = lap(t0);
+      break;
+    }
+    case 7: { /* box_counts_rows: map_stride w y_from y_to counts_stride; the table (state[0]) in place */
+      out->size = 4 * (unsigned long)(in->p[4] * (in->p[3] + 1));
+      out->bytes = (unsigned char *)alloc_aligned(out->size);
+      if (!out->bytes) break;
+      memcpy(out->bytes, in->state[0], out->size);
+      t0 = VC_CLOCK();
+      out->status = (intrinsic ? box_counts_rows : box_counts_rows_cn)(in->frame, (int)in->p[0], (int)in->p[1],
+                                                                       (int)in->p[2], (int)in->p[3],
+                                                                       (int32_t *)(void *)out->bytes, (int)in->p[4]);
+      cycles = lap(t0);
+      break;
+    }
     default:
       break;
   }
@@ -173,7 +205,9 @@ static unsigned long model_cycles(int k, const call_inputs *in, const call_outpu
       cm_resample_q31_plan((unsigned)in->p[0], out->status == 0 ? parent[in->p[0] - 1] : 0, &plan);
       break;
     }
-    default: cm_propagate_cv_plan((unsigned)in->p[0], &plan); break;
+    case 5: cm_propagate_cv_plan((unsigned)in->p[0], &plan); break;
+    case 6: cm_class_map_uyvy_plan((int)in->p[1], (unsigned)in->p[3], (unsigned)in->p[4], &plan); break;
+    default: cm_box_counts_rows_plan((unsigned)in->p[1], (unsigned)(in->p[3] - in->p[2]), &plan); break;
   }
   return c64x_plan_cycles(&plan).modelled;
 }
@@ -210,6 +244,8 @@ static const char *const param_names[VC_KERNELS][8] = {
     {"n", "k_q8", 0, 0, 0, 0, 0, 0},
     {"n", "u_stride", 0, 0, 0, 0, 0, 0},
     {"n", "sigma_pos_q8", "sigma_vel_q8", 0, 0, 0, 0, 0},
+    {"stride", "x0", "y0", "w", "h", "mask_stride", "box_u", "box_v"}, /* random cases only, no vectors yet */
+    {"map_stride", "w", "y_from", "y_to", "counts_stride", 0, 0, 0}, /* random cases only */
 };
 /* The expected arrays, in the order call_kernel lays out its output block. */
 static const char *const expected_names[VC_KERNELS][5] = {
@@ -219,6 +255,8 @@ static const char *const expected_names[VC_KERNELS][5] = {
     {"w_q31", 0, 0, 0, 0},
     {"parent", 0, 0, 0, 0},
     {"x_q16_out", "y_q16_out", "vx_q16_out", "vy_q16_out", "rng_state_out"},
+    {"map", 0, 0, 0, 0},
+    {"counts", 0, 0, 0, 0},
 };
 
 int vc_run_case(const vc_case *c, vc_result *r)
@@ -231,8 +269,8 @@ int vc_run_case(const vc_case *c, vc_result *r)
   unsigned long offset = 0;
   memset(r, 0, sizeof *r);
   memset(&in, 0, sizeof in);
-  if (k < 0) {
-    printf("vector_check: unknown kernel %s\n", c->kernel);
+  if (k < 0 || k >= VC_FIRST_RANDOM_ONLY) {
+    printf("vector_check: %s kernel %s\n", k < 0 ? "unknown" : "no committed vectors for the", c->kernel);
     return -1;
   }
   for (i = 0; i < 8 && param_names[k][i]; ++i) in.p[i] = vc_param(c, param_names[k][i], &ok);
@@ -441,7 +479,7 @@ unsigned long vc_random_cases(int k, unsigned long cases, unsigned long seed, lo
         in.u_q16 = u;
         break;
       }
-      default: {
+      case 5: {
         const long n = rng_range(&s, 1, 100);
         int j;
         for (j = 0; j < 4; ++j) {
@@ -454,6 +492,39 @@ unsigned long vc_random_cases(int k, unsigned long cases, unsigned long seed, lo
         in.p[1] = rng_range(&s, 0, 32767);
         in.p[2] = rng_range(&s, 0, 32767);
         in.rng_state = (uint32_t)(rng_range(&s, 0, 9) == 0 ? 0 : (rng_next(&s) << 8) ^ rng_next(&s));
+        break;
+      }
+      case 6: { /* a box around the frame's 90..160 levels: its edges hit, sometimes empty */
+        const int width = 2 * (int)rng_range(&s, 2, 40), height = (int)rng_range(&s, 1, 20);
+        const long u_lo = rng_range(&s, 85, 160), v_lo = rng_range(&s, 85, 160);
+        const long u_hi = u_lo + rng_range(&s, -4, 40), v_hi = v_lo + rng_range(&s, -4, 40);
+        in.frame = (const unsigned char *)(owned[n_owned++] = random_frame(&s, width, height));
+        in.p[0] = 2 * width;
+        in.p[1] = rng_range(&s, 0, width - 1);
+        in.p[3] = rng_range(&s, 1, width - in.p[1]);
+        in.p[2] = rng_range(&s, 0, height - 1);
+        in.p[4] = rng_range(&s, 1, height - in.p[2]);
+        in.p[5] = in.p[3] + rng_range(&s, 0, 5);
+        in.p[6] = u_lo | (u_hi > 255 ? 255 : u_hi) << 8; /* 16 bits a parameter: long is 32 bits on the C6000 EABI */
+        in.p[7] = v_lo | (v_hi > 255 ? 255 : v_hi) << 8;
+        break;
+      }
+      default: { /* a 0/1 map of any density, a table whose rows up to y_from are any counts */
+        const long w = rng_range(&s, 1, 70), rows = rng_range(&s, 1, 30), map_stride = w + rng_range(&s, 0, 5);
+        const long counts_stride = w + 1 + rng_range(&s, 0, 3), density = rng_range(&s, 0, 100);
+        unsigned char *map = (unsigned char *)alloc_aligned((unsigned long)(map_stride * rows));
+        int32_t *table = (int32_t *)alloc_aligned(4 * (unsigned long)(counts_stride * (rows + 1)));
+        owned[n_owned++] = map;
+        owned[n_owned++] = table;
+        for (i = 0; map && i < map_stride * rows; ++i) map[i] = (unsigned char)(rng_range(&s, 0, 99) < density);
+        for (i = 0; table && i < counts_stride * (rows + 1); ++i) table[i] = (int32_t)rng_range(&s, 0, 100000);
+        in.frame = map;
+        in.state[0] = table;
+        in.p[0] = map_stride;
+        in.p[1] = w;
+        in.p[2] = rng_range(&s, 0, rows - 1);
+        in.p[3] = rng_range(&s, in.p[2] + 1, rows);
+        in.p[4] = counts_stride;
         break;
       }
     }

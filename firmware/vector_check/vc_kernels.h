@@ -1,4 +1,4 @@
-/* Both forms of every FMEPF kernel (natural C *_cn and intrinsics) on a committed vector or on a
+/* Both forms of every FMEPF and recognizer kernel (natural C *_cn and intrinsics) on a committed vector or on a
  * seeded random case, outputs compared byte for byte (memcmp) with each other and, for a
  * committed vector, with its expected arrays (the natural C's output when it was generated). C89. */
 #ifndef OMNINAV_VC_KERNELS_H
@@ -17,7 +17,10 @@ typedef struct vc_result {
 /* Runs a loaded committed case. 0 (r filled) or -1 (unknown kernel or a missing parameter). */
 int vc_run_case(const vc_case *c, vc_result *r);
 
-#define VC_KERNELS 6
+#define VC_KERNELS 8
+/* Kernels from this index on (the recognizer's class map and box counts) have seeded random cases
+ * but no committed vectors yet. */
+#define VC_FIRST_RANDOM_ONLY 6
 extern const char *const vc_kernel_names[VC_KERNELS];
 
 /* `cases` random cases of kernel k (0 .. VC_KERNELS - 1) from `seed`: returns the mismatches;

@@ -29,6 +29,10 @@ set(VECTOR_CHECK_SOURCES
   dsp_kernels/fmepf/roi_match_cn.c
   dsp_kernels/fmepf/roi_match_dense.c
   dsp_kernels/fmepf/roi_match_dense_cn.c
+  dsp_kernels/recognition/box_counts.c
+  dsp_kernels/recognition/box_counts_cn.c
+  dsp_kernels/recognition/class_map_uyvy.c
+  dsp_kernels/recognition/class_map_uyvy_cn.c
   dsp_kernels/cycle_model/c64x_kernel_plan.c
   dsp_kernels/cycle_model/c64x_loop_model.c
   dsp_kernels/cycle_model/c64x_ops.c
@@ -39,6 +43,8 @@ set(VECTOR_CHECK_SOURCES
   dsp_kernels/cycle_model/cm_resample_q31.c
   dsp_kernels/cycle_model/cm_roi_match.c
   dsp_kernels/cycle_model/cm_roi_match_dense.c
+  dsp_kernels/cycle_model/cm_box_counts.c
+  dsp_kernels/cycle_model/cm_class_map_uyvy.c
 )
 list(TRANSFORM VECTOR_CHECK_SOURCES PREPEND "${OMNINAV_ROOT}/")
 
