@@ -30,7 +30,9 @@ using kernel_test::GuardedBuffer;
 
 // Every census counter equals the plan's count, and every intrinsic the plan names is one the
 // census knows (a misspelt name would otherwise count as zero on both sides).
-void expect_plan_matches_census(const c64x_kernel_plan& plan) {
+// uses_intrinsics: false for a call too small to reach any intrinsic (a tail-only row): then the
+// census is empty and so must the plan be.
+void expect_plan_matches_census(const c64x_kernel_plan& plan, bool uses_intrinsics = true) {
   std::set<std::string> known;
   for (int op = 0; op < C6X_OP_COUNT; ++op) {
     const char* name = c6x_census_name(static_cast<c6x_op>(op));
@@ -47,7 +49,11 @@ void expect_plan_matches_census(const c64x_kernel_plan& plan) {
       }
     }
   }
-  EXPECT_GT(c6x_census_total(), 0u);
+  if (uses_intrinsics) {
+    EXPECT_GT(c6x_census_total(), 0u);
+  } else {
+    EXPECT_EQ(c6x_census_total(), 0u);
+  }
 }
 
 std::vector<uint8_t> random_frame(int width, int height, uint32_t seed) {
@@ -212,14 +218,15 @@ TEST(CensusClassMap, PlanCountsEqualTheCensus) {
   const int width = 96, height = 12;
   const std::vector<uint8_t> frame = random_frame(width, height, 21u);
   const uint8_t box[4] = {60, 160, 70, 180};
-  for (const auto& [x0, w] : std::vector<std::pair<int, int>>{{0, 64}, {1, 61}, {3, 7}, {2, 1}, {5, 90}}) {
+  struct Case { int x0, w; bool uses_intrinsics; };
+  for (const auto& [x0, w, uses_intrinsics] : std::vector<Case>{{0, 64, true}, {1, 61, true}, {3, 7, false}, {2, 1, false}, {5, 90, true}}) {
     SCOPED_TRACE(std::to_string(x0) + " " + std::to_string(w));
     std::vector<uint8_t> mask(static_cast<size_t>(w * 5));
     c6x_census_reset();
     ASSERT_EQ(class_map_uyvy(frame.data(), 2 * width, x0, 2, w, 5, box, mask.data(), w), 0);
     c64x_kernel_plan plan;
     cm_class_map_uyvy_plan(x0, static_cast<unsigned>(w), 5u, &plan);
-    expect_plan_matches_census(plan);
+    expect_plan_matches_census(plan, uses_intrinsics);
   }
 }
 
@@ -232,7 +239,7 @@ TEST(CensusBoxCounts, PlanCountsEqualTheCensus) {
     ASSERT_EQ(box_counts_rows(map.data(), w, w, 0, 6, table.data(), w + 1), 0);
     c64x_kernel_plan plan;
     cm_box_counts_rows_plan(static_cast<unsigned>(w), 6u, &plan);
-    expect_plan_matches_census(plan);
+    expect_plan_matches_census(plan, w > 1);  // one column is all tail
   }
 }
 
