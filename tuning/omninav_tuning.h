@@ -45,6 +45,8 @@
 #define TUNING_MAX_OMEGA_DEG 70.0          /* usable image area: off-axis angle limit (Fig. 9) */
 #define TUNING_IDENTITY_GATE_PX 60.0       /* a detection farther from a prediction is not that landmark */
 #define TUNING_OCCLUDED_FRAMES 25          /* occluded -> lost after this many frames */
+#define TUNING_TRACK_MIN_MEMBER_SHARE 0.5  /* a valid track's window keeps >= this share of the colour-
+                                              class members it held when (re)fitted */
 
 /* ---- Recognition, region of feature shift (sec. 2, algo/recognition/) ------------------------ */
 #define TUNING_RECOGNIZER_INITIAL_REGION_FRACTION 0.4 /* Step 1 region side / min(width, height) */

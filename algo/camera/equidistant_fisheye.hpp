@@ -18,6 +18,9 @@ struct EquidistantParams {
   bool mirror = false;
   double lens_height_m = 0.87; // paper sec. 6.4
   MountTilt tilt;              // mount tilt, default none
+  double chroma_delay_px = 0.0;  // the video chain's colour lag: U, V arrive this many pixels right of
+                                 // the luma (composite decoding, pal_video_chain.hpp); the lens
+                                 // mapping ignores it, a colour tracker's pixels are corrected by it
 };
 
 class EquidistantFisheye final : public CameraModel {

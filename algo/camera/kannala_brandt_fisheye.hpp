@@ -22,6 +22,7 @@ struct KannalaBrandtParams {
   std::array<double, 4> k{0.0, 0.0, 0.0, 0.0};
   double fov_deg = 185.0;
   double lens_height_m = 0.87;
+  double chroma_delay_px = 0.0;  // the video chain's colour lag (equidistant_fisheye.hpp)
   MountTilt tilt;              // mount tilt, default none
 };
 

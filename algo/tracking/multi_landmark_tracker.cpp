@@ -36,6 +36,7 @@ struct MultiLandmarkTracker::Slot {
   bool has_track = false;     // the tracker follows it this frame
   bool seen = false;          // track.center holds a real last position
   int frames_missing = 0;
+  int members_at_fit = 0;     // class members in the window when the track was (re)started or refitted
 };
 
 MultiLandmarkTracker::MultiLandmarkTracker(const LandmarkMap& map, const CameraModel& camera,
@@ -77,12 +78,24 @@ bool MultiLandmarkTracker::inside_usable_area(const Eigen::Vector2d& pixel) cons
 
 std::vector<LandmarkTrack> MultiLandmarkTracker::step(const Frame& frame, const PosePrediction* prediction) {
   for (auto& s : slots_) s->track.reacquired_this_frame = false;
+  // The trackers work on the colour image, which lags the geometric (luma) image by the video
+  // chain's chroma delay: predictions move into it, tracked centres move out of it.
+  const double lag = config_.chroma_delay_px;
+  PosePrediction in_colour;
+  if (prediction && lag != 0.0) {
+    in_colour = *prediction;
+    for (auto& [id, pixel] : in_colour.pixels) pixel.x() += lag;
+    prediction = &in_colour;
+  }
   update_tracks(frame, prediction);
   resolve_identity_conflicts(prediction);
   recognize_missing(frame, prediction);
   std::vector<LandmarkTrack> out;
   out.reserve(slots_.size());
-  for (const auto& s : slots_) out.push_back(s->track);
+  for (const auto& s : slots_) {
+    out.push_back(s->track);
+    if (s->seen) out.back().center.x() -= lag;
+  }
   return out;
 }
 
@@ -96,12 +109,12 @@ void MultiLandmarkTracker::update_tracks(const Frame& frame, const PosePredictio
       s->has_track = false;
       s->track.status = LandmarkTrack::outside;
       s->track.center = centre;
-    } else if (!r.valid) {
+    } else if (!r.valid || !holds_its_colour(frame, *s, centre)) {
       s->has_track = false;  // covered or lost: back to recognition (sec. 5.3, 6.3)
       s->track.status = LandmarkTrack::occluded;
     } else {
       s->track.status = LandmarkTrack::tracking;
-      s->track.center = centre;
+      s->track.center = config_.class_centroid ? class_centroid(frame, *s, centre) : centre;
       s->frames_missing = 0;
       if (config_.auto_window) refit_window(frame, *s);
     }
@@ -117,6 +130,45 @@ double MultiLandmarkTracker::identity_gate(const Slot& s) const {
   const int late = std::max(0, s.frames_missing - config_.regate_after_frames);
   const double factor = std::min(config_.max_gate_factor, 1.0 + static_cast<double>(late) / config_.regate_after_frames);
   return config_.identity_gate_px * factor;
+}
+
+int MultiLandmarkTracker::class_members(const Frame& frame, const Slot& s, const Eigen::Vector2d& centre) const {
+  const int side = s.track.window_px;
+  const cv::Rect window(static_cast<int>(std::lround(centre.x() - 0.5 * (side - 1))),
+                        static_cast<int>(std::lround(centre.y() - 0.5 * (side - 1))), side, side);
+  const ClassMembership members(frame, s.color, config_.recognizer.box_tolerance, window);
+  return members.count(members.area());
+}
+
+Eigen::Vector2d MultiLandmarkTracker::class_centroid(const Frame& frame, const Slot& s, const Eigen::Vector2d& centre) const {
+  // The recognizer's measure (feature_shift_recognizer.cpp, Step 2): mean shift of the class
+  // members' centroid in the window, from the tracker's centre.
+  const int side = s.track.window_px;
+  const int reach = side;  // the members within one window of the start: the blob, not a neighbour
+  const cv::Rect area(static_cast<int>(std::lround(centre.x())) - reach, static_cast<int>(std::lround(centre.y())) - reach,
+                      2 * reach + 1, 2 * reach + 1);
+  const ClassMembership members(frame, s.color, config_.recognizer.box_tolerance, area);
+  Eigen::Vector2d c = centre;
+  for (int i = 0; i < config_.recognizer.mean_shift_iterations; ++i) {
+    Eigen::Vector2d next = c;
+    const cv::Rect window(static_cast<int>(std::lround(c.x() - 0.5 * (side - 1))),
+                          static_cast<int>(std::lround(c.y() - 0.5 * (side - 1))), side, side);
+    if (members.centroid(window, &next) == 0) break;
+    const bool settled = (next - c).norm() < 0.05;
+    c = next;
+    if (settled) break;
+  }
+  return c;
+}
+
+bool MultiLandmarkTracker::holds_its_colour(const Frame& frame, const Slot& s, const Eigen::Vector2d& centre) const {
+  // The map names the landmark's colour class: a window that has lost most of the class members it
+  // held when it was fitted follows something else, whatever the tracker's own score says (a
+  // tracker whose histogram cannot tell the landmark's colour from the ceiling's - purple's
+  // (140, 135) and grey's (128, 128) share the (U >> 4, V >> 4) bin - drifts onto the ceiling with
+  // a score near 1).
+  if (config_.min_member_share <= 0.0) return true;
+  return class_members(frame, s, centre) >= config_.min_member_share * s.members_at_fit;
 }
 
 int MultiLandmarkTracker::span(const Slot& s) const {
@@ -138,6 +190,7 @@ void MultiLandmarkTracker::refit_window(const Frame& frame, Slot& s) {
   if (std::abs(fitted - side) * 100 <= TUNING_WINDOW_REFIT_PERCENT * side) return;
   s.tracker->init(frame, {s.track.center.x(), s.track.center.y(), static_cast<double>(fitted), static_cast<double>(fitted)});
   s.track.window_px = fitted;
+  s.members_at_fit = class_members(frame, s, s.track.center);
 }
 
 void MultiLandmarkTracker::resolve_identity_conflicts(const PosePrediction* prediction) {
@@ -223,6 +276,7 @@ void MultiLandmarkTracker::recognize_missing(const Frame& frame, const PosePredi
                                : static_cast<double>(config_.window_px);
       s.track.window_px = static_cast<int>(side);
       s.tracker->init(frame, {d.center.x(), d.center.y(), side, side});
+      s.members_at_fit = class_members(frame, s, d.center);
       s.has_track = true;
       s.seen = true;
       s.frames_missing = 0;

@@ -68,6 +68,13 @@ struct MultiLandmarkTrackerConfig {
   int regate_after_frames = 0;         // > 0: ... widened once the landmark has been missing this long
   double max_gate_factor = 4.0;        //     (identity_gate() says how); 0: the gate stays fixed
   int occluded_frames = TUNING_OCCLUDED_FRAMES;            // occluded -> lost after this many frames
+  double min_member_share = TUNING_TRACK_MIN_MEMBER_SHARE; // a valid track's window keeps at least this share
+                                       // of the colour-class members it held when fitted (0: not checked)
+  bool class_centroid = false;         // a valid track's centre is the mean-shifted centroid of the class
+                                       // members in its window (the recognizer's measure), not the
+                                       // tracker's own estimate
+  double chroma_delay_px = 0.0;         // the camera's colour lag (equidistant_fisheye.hpp): tracks are
+                                       // reported, and predictions taken, in the geometric image
   RecognizerConfig recognizer;
 };
 
@@ -95,6 +102,11 @@ class MultiLandmarkTracker {
   int fitted_side(const Detection& d) const;
   // How near two blobs of one colour may be before they count as one: the tracked window's side
   int span(const Slot& slot) const;
+  // Members of the landmark's colour class in the slot's window centred at `centre`, and the test
+  // every tracker's box passes besides its own score (min_member_share)
+  int class_members(const Frame& frame, const Slot& slot, const Eigen::Vector2d& centre) const;
+  bool holds_its_colour(const Frame& frame, const Slot& slot, const Eigen::Vector2d& centre) const;
+  Eigen::Vector2d class_centroid(const Frame& frame, const Slot& slot, const Eigen::Vector2d& centre) const;
   double identity_gate(const Slot& slot) const;
   void refit_window(const Frame& frame, Slot& slot);
 

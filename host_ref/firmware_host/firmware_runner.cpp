@@ -68,6 +68,7 @@ fw_site firmware_site(const CameraModel& camera, const LandmarkMap& map, const F
   if (!eq) throw UserError("camera: the firmware implements the equidistant model (r = k omega) only");
   const EquidistantParams& p = eq->params();
   if (!p.tilt.is_zero()) throw UserError("camera: the firmware has no mount tilt (tilt_deg must be [0, 0])");
+  if (p.chroma_delay_px != 0.0) throw UserError("camera: the firmware has no chroma delay correction (chroma_delay_px must be 0)");
   fw_site site;
   std::memset(&site, 0, sizeof site);
   site.camera.width = static_cast<uint16_t>(std::clamp(p.width, 0, 65535));

@@ -67,6 +67,24 @@ void check_common(const Fields& f, int width, int height, double fov, double len
   if (!(lens_height >= 0.0)) f.fail("lens_height_m", "must be >= 0");
 }
 
+// Optional `chroma_delay_px: D` (default 0): U and V lag the luma by D pixels (the video chain's
+// chroma path); |D| <= 16.
+double read_chroma_delay(const YAML::Node& root, const Fields& f) {
+  if (!root["chroma_delay_px"]) return 0.0;
+  const double d = f.number("chroma_delay_px");
+  if (std::abs(d) > 16.0) f.fail("chroma_delay_px", "must be within [-16, 16] pixels");
+  return d;
+}
+
+// Written only when non-zero, so a camera without it keeps its file's bytes.
+std::string chroma_delay_yaml(double chroma_delay_px) {
+  if (chroma_delay_px == 0.0) return "";
+  std::ostringstream out;
+  out.precision(17);
+  out << "chroma_delay_px: " << chroma_delay_px << "\n";
+  return out.str();
+}
+
 // Optional `tilt_deg: [a, b]` (default [0, 0]): the mount tilt of mount_tilt.hpp.
 MountTilt read_tilt(const YAML::Node& root, const Fields& f) {
   const YAML::Node n = root["tilt_deg"];
@@ -125,6 +143,7 @@ std::unique_ptr<CameraModel> parse_camera_yaml(const std::string& text, const st
     if (!(p.k_px_per_deg > 0.0)) f.fail("k_px_per_deg", "must be > 0");
     if (!(p.aspect > 0.0)) f.fail("aspect", "must be > 0");
     p.tilt = read_tilt(root, f);
+    p.chroma_delay_px = read_chroma_delay(root, f);
     return std::make_unique<EquidistantFisheye>(p);
   }
   if (model == "kannala_brandt") {
@@ -142,6 +161,7 @@ std::unique_ptr<CameraModel> parse_camera_yaml(const std::string& text, const st
     if (!(p.fx > 0.0)) f.fail("fx", "must be > 0");
     if (!(p.fy > 0.0)) f.fail("fy", "must be > 0");
     p.tilt = read_tilt(root, f);
+    p.chroma_delay_px = read_chroma_delay(root, f);
     return std::make_unique<KannalaBrandtFisheye>(p);
   }
   f.fail("model", "must be equidistant or kannala_brandt, not '" + model + "'");
@@ -158,7 +178,7 @@ std::string equidistant_camera_yaml(const EquidistantParams& p) {
       << "width: " << p.width << "\nheight: " << p.height << "\ncx: " << p.cx << "\ncy: " << p.cy
       << "\nk_px_per_deg: " << p.k_px_per_deg << "\naspect: " << p.aspect << "\nfov_deg: " << p.fov_deg
       << "\nmirror: " << (p.mirror ? "true" : "false") << "\nlens_height_m: " << p.lens_height_m << "\n"
-      << tilt_yaml(p.tilt);
+      << tilt_yaml(p.tilt) << chroma_delay_yaml(p.chroma_delay_px);
   return out.str();
 }
 
@@ -169,7 +189,7 @@ std::string kannala_brandt_camera_yaml(const KannalaBrandtParams& p) {
       << "width: " << p.width << "\nheight: " << p.height << "\nfx: " << p.fx << "\nfy: " << p.fy << "\ncx: " << p.cx
       << "\ncy: " << p.cy << "\nk1: " << p.k[0] << "\nk2: " << p.k[1] << "\nk3: " << p.k[2] << "\nk4: " << p.k[3]
       << "\nfov_deg: " << p.fov_deg << "\nlens_height_m: " << p.lens_height_m << "\n"
-      << tilt_yaml(p.tilt);
+      << tilt_yaml(p.tilt) << chroma_delay_yaml(p.chroma_delay_px);
   return out.str();
 }
 
@@ -177,6 +197,12 @@ std::string camera_yaml(const CameraModel& camera) {
   if (const auto* e = dynamic_cast<const EquidistantFisheye*>(&camera)) return equidistant_camera_yaml(e->params());
   if (const auto* kb = dynamic_cast<const KannalaBrandtFisheye*>(&camera)) return kannala_brandt_camera_yaml(kb->params());
   throw std::invalid_argument("camera_yaml: unknown camera model");
+}
+
+double chroma_delay_px(const CameraModel& camera) {
+  if (const auto* e = dynamic_cast<const EquidistantFisheye*>(&camera)) return e->params().chroma_delay_px;
+  if (const auto* kb = dynamic_cast<const KannalaBrandtFisheye*>(&camera)) return kb->params().chroma_delay_px;
+  return 0.0;
 }
 
 void save_camera_file(const EquidistantParams& params, const std::string& path) {

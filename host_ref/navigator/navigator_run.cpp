@@ -67,7 +67,7 @@ void check_options(const RunOptions& o) {
   }
   if (o.engine != "float" && o.engine != "fixed" && o.engine != "firmware")
     throw UserError("--engine '" + o.engine + "': expected float, fixed or firmware");
-  if (o.engine == "firmware" && o.auto_window)
+  if (o.engine == "firmware" && o.auto_window && o.window_given)
     throw UserError("--window auto is not in the firmware yet: give --engine firmware a side in pixels");
   if (o.engine == "firmware" && o.tracker != "fmepf")  // the firmware runs FMEPF on the DSP kernels only
     throw UserError("--engine firmware runs the firmware's own FMEPF, not --tracker " + o.tracker);
@@ -122,6 +122,10 @@ NavigatorConfig navigator_config(const RunOptions& o, const std::shared_ptr<Fixe
   config.tracking.window_px = o.window_px;
   config.tracking.auto_window = o.auto_window;
   if (o.auto_window) config.tracking.regate_after_frames = 5;  // a stale prediction must not hide a landmark
+  // --window N keeps the tracker of issue 10 that the firmware ports exactly; auto adds the
+  // colour-class tests (multi_landmark_tracker.hpp)
+  config.tracking.class_centroid = o.auto_window;
+  if (!o.auto_window) config.tracking.min_member_share = 0.0;
   return config;
 }
 
@@ -190,7 +194,11 @@ nlohmann::json run_firmware_engine(const RunOptions& o, Inputs& in, const std::s
 
 }  // namespace
 
-nlohmann::json run_navigator(const RunOptions& o) {
+nlohmann::json run_navigator(const RunOptions& given) {
+  RunOptions o = given;
+  // The firmware has no auto window yet: its default is its fixed side (check_options refuses an
+  // explicit --window auto)
+  if (o.engine == "firmware" && !o.window_given) o.auto_window = false;
   baselines::register_baseline_trackers();
   check_options(o);
   Inputs in = open_inputs(o);
@@ -224,7 +232,8 @@ nlohmann::json run_navigator(const RunOptions& o) {
   const InterruptionScope interruption;
 
   const auto fixed_stats = std::make_shared<FixedKernelStats>();
-  const NavigatorConfig config = navigator_config(o, fixed_stats);
+  NavigatorConfig config = navigator_config(o, fixed_stats);
+  config.tracking.chroma_delay_px = chroma_delay_px(*in.camera);
   Navigator navigator(*in.camera, in.map, config);
   PosesCsvWriter poses(poses_path, o.force, &in.map);
   TracksCsvWriter tracks(tracks_path, o.force, &in.map);

@@ -20,10 +20,13 @@ struct RunOptions {
   std::string out_dir;
   std::string tracker = "fmepf";
   int particles = 100;
-  int window_px = NavigatorConfig::kDefaultWindowPx;  // tracked window side (auto_window: the recognizer's first)
-  bool auto_window = false;  // --window auto: windows fitted to each landmark's blob (tuning/window_size_rule.h)
-                             // and identity gates that widen for a landmark missing a while; opt-in until the
-                             // firmware (--engine firmware) follows
+  int window_px = NavigatorConfig::kDefaultWindowPx;  // --window N: tracked window side
+  bool auto_window = true;   // --window auto (the default): windows fitted to each landmark's blob
+                             // (tuning/window_size_rule.h), identity gates that widen for a landmark missing a
+                             // while, and the colour-class tests of multi_landmark_tracker.hpp. The firmware
+                             // (--engine firmware) does not follow yet: without an explicit --window it runs
+                             // window_px
+  bool window_given = false; // --window was on the command line
   unsigned long long seed = 1;
   std::string engine = "float";
   std::string method = "ml";

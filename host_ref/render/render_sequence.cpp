@@ -2,6 +2,7 @@
 
 #include "host_ref/common/interruption.hpp"
 #include "host_ref/common/user_error.hpp"
+#include "host_ref/render/pal_video_chain.hpp"
 #include "host_ref/render/scenario_file.hpp"
 #include "host_ref/render/scene_renderer.hpp"
 #include "host_ref/sequence/sequence_folder.hpp"
@@ -30,7 +31,11 @@ RenderSummary render_sequence(Scenario scenario, const std::string& out_dir, con
   writer_options.force = options.force;
   const InterruptionScope interruption;  // SIGINT/SIGTERM: stop at the next frame boundary
   // camera.yaml states the nominal camera where the scenario has one (the truth stays in meta.json).
-  SequenceWriter writer(out_dir, meta, scenario.nominal_camera.value_or(scenario.camera), scenario.map(), writer_options);
+  // It also states the video chain's chroma delay (pal_video_chain.hpp), a fixed property of the
+  // camera and decoder that a site measures once, as it measures the lens.
+  EquidistantParams stated = scenario.nominal_camera.value_or(scenario.camera);
+  stated.chroma_delay_px = scenario.realism.chroma_delay_ns * 1e-3 * kBt601LumaRateMhz;
+  SequenceWriter writer(out_dir, meta, stated, scenario.map(), writer_options);
   for (int i = 0; i < scenario.frames && !interrupt_requested(); ++i) {
     const RenderedFrame rendered = renderer.render(i);
     writer.write(rendered.frame, rendered.pose, rendered.landmarks);

@@ -19,14 +19,15 @@ for scenario in paper_path landmark_sequence; do
   done
 done
 
-# Issue 13's acceptance: every built-in scenario, FMEPF-100 / ml, default options and --window auto.
+# Issue 13's acceptance: every built-in scenario, FMEPF-100 / ml, default options (--window auto) and
+# the fixed --window 16 that the firmware runs.
 for scenario in $("$OMNINAV" render --list | awk '{print $1}'); do
   [ -d "$WORK/seq/$scenario" ] || { echo "[navigation] render $scenario"; \
     "$OMNINAV" render --scenario "$scenario" --out "$WORK/seq/$scenario" --force >/dev/null; }
-  for window in default auto; do
+  for window in default 16; do
     run="$WORK/acceptance/$scenario/$window"
     echo "[navigation]   $scenario / fmepf-100 / --window $window"
-    extra=(); [ "$window" = auto ] && extra=(--window auto)
+    extra=(); [ "$window" = 16 ] && extra=(--window 16)
     "$OMNINAV" run --input "$WORK/seq/$scenario" --out "$run" --seed 1 --force --no-progress "${extra[@]}" >/dev/null
   done
 done

@@ -127,13 +127,13 @@ def main():
 
 
 def issue13_section(W):
-    """Every built-in scenario, default options and --window auto (30_navigation.sh's acceptance/ runs)."""
+    """Every built-in scenario, default options (--window auto) and --window 16 (30_navigation.sh's acceptance/ runs)."""
     root = os.path.join(W, "acceptance")
     if not os.path.isdir(root):
         return []
     rows, verdicts = [], {}
     for s in sorted(os.listdir(root)):
-        for window in ("default", "auto"):
+        for window in ("default", "16"):
             run_dir = os.path.join(root, s, window)
             if not os.path.exists(os.path.join(run_dir, "poses.csv")):
                 continue
@@ -141,18 +141,23 @@ def issue13_section(W):
             ok = acceptance.passes(m)
             verdicts.setdefault(window, []).append(ok)
             fps = json.load(open(os.path.join(run_dir, "summary.json")))["fps"]
-            rows.append([s, "16 (default)" if window == "default" else "auto", str(m["frames_two_usable"]),
+            rows.append([s, "auto (default)" if window == "default" else "16", str(m["frames_two_usable"]),
                          fmt(m["fix_ratio_two_usable"], 4), fmt(m["pos_rms_cm"]), fmt(m["heading_rms_deg"], 3),
                          fmt(fps, 0), verdict(ok)])
     out = ["## Acceptance (issue 13): every built-in scenario, FMEPF-100, ml", "",
            "Asked: fixes on >= 99% of the frames where at least two landmarks are in view, uncovered and in the",
            f"usable area (omega <= {acceptance.USABLE_OMEGA_DEG:.0f} deg), pose RMS <= 1 cm, heading RMS <= 0.2 deg, with",
-           "default options. `--window auto` (windows fitted to each blob, tuning/window_size_rule.h) is opt-in",
-           "until the firmware follows it, so both are shown (navigation_acceptance.py computes the columns).", "",
+           "default options: `--window auto` (windows fitted to each blob, tuning/window_size_rule.h, the colour-class",
+           "tests and the camera's chroma delay of multi_landmark_tracker.hpp). `--window 16` is the fixed window the",
+           "firmware still runs (it has no auto yet), shown beside it (navigation_acceptance.py computes the columns).",
+           "Every tracker's box goes through the same validity test (validated_tracker.hpp: colour score against",
+           "the model, box inside the frame) and, with auto, the colour-class test. calibration_drive's camera.yaml",
+           "is on purpose the nominal, miscalibrated camera (issue 15): its row measures the miscalibration;",
+           "reports/calibration.md has the navigator with the calibrated camera.", "",
            table(rows, ["scenario", "--window", "frames with >= 2 usable", "fix ratio there", "pose RMS cm",
                         "heading RMS deg", "fps", "verdict"]), ""]
     for window, oks in sorted(verdicts.items()):
-        out += [f"- `--window {'16' if window == 'default' else 'auto'}`: {sum(oks)} of {len(oks)} scenarios pass."]
+        out += [f"- `--window {'auto` (default)' if window == 'default' else '16`'}: {sum(oks)} of {len(oks)} scenarios pass."]
     return out + [""]
 
 

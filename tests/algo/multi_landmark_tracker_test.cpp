@@ -146,3 +146,49 @@ TEST(MultiLandmarkTracker, RejectsUnknownTrackersAndColours) {
 
 }  // namespace
 }  // namespace omninav
+
+namespace omninav {
+namespace {
+
+// A small purple landmark on a grey ceiling: purple's (140, 135) and grey's (128, 128) share the
+// (U >> 4, V >> 4) bin, so the tracker's own histogram cannot tell them apart. The colour-class
+// tests (min_member_share, class_centroid) keep the track on the disc every frame.
+TEST(MultiLandmarkTracker, ColourClassTestsKeepALandmarkTheHistogramCannotSeparate) {
+  const EquidistantFisheye camera = small_camera();
+  MultiLandmarkTrackerConfig config;
+  config.auto_window = true;
+  config.class_centroid = true;
+  config.min_member_share = TUNING_TRACK_MIN_MEMBER_SHARE;
+  MultiLandmarkTracker tracker(map_of({{1, "purple"}}), camera, config);
+  double worst = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const test::SceneDisc purple{120.0 + 1.5 * k, 90.0 + 0.7 * k, 4.0, 110, 140, 135};
+    const auto tracks = tracker.step(test::render_scene(kW, kH, {purple}, 2.0, 900 + static_cast<uint64_t>(k), k), nullptr);
+    const LandmarkTrack& t = by_id(tracks, 1);
+    ASSERT_EQ(t.status, LandmarkTrack::tracking) << k;
+    worst = std::max(worst, std::hypot(t.center.x() - purple.cx, t.center.y() - purple.cy));
+  }
+  EXPECT_LT(worst, 1.0);
+}
+
+// The video chain's chroma delay: the colour image lags the geometric one; tracks are reported,
+// and predictions taken, in the geometric image.
+TEST(MultiLandmarkTracker, ChromaDelayIsTakenOutOfTheTrackedCentre) {
+  const EquidistantFisheye camera = small_camera();
+  MultiLandmarkTrackerConfig config;
+  config.chroma_delay_px = 1.35;
+  MultiLandmarkTracker tracker(map_of({{1, "red"}}), camera, config);
+  PosePrediction prediction;
+  prediction.pixels = {{1, Eigen::Vector2d(100.0, 100.0)}};  // where the lens puts it
+  for (int k = 0; k < 5; ++k) {
+    const test::SceneDisc red = test::red_disc(100.0 + 1.35, 100.0);  // where its colour arrives
+    const auto tracks = tracker.step(test::render_scene(kW, kH, {red}, 2.0, 70 + static_cast<uint64_t>(k), k), &prediction);
+    const LandmarkTrack& t = by_id(tracks, 1);
+    ASSERT_EQ(t.status, LandmarkTrack::tracking) << k;
+    EXPECT_NEAR(t.center.x(), 100.0, 0.3) << k;
+    EXPECT_NEAR(t.center.y(), 100.0, 0.3) << k;
+  }
+}
+
+}  // namespace
+}  // namespace omninav

@@ -4,7 +4,8 @@
 // their tracks agree to the printed digit and their poses differ only by the UART frame's
 // quantisation (round to 1 mm per axis: <= 0.071 cm; to 0.01 deg: <= 0.005 deg). The margins are
 // that bound plus a little; any divergence of the algorithm (a track elsewhere, a fix lost or
-// gained) breaks them. reports/firmware.md has the full-length figures.
+// gained) breaks them. reports/firmware.md has the full-length figures. Both run --window 16: the
+// firmware has no auto window yet (issue 13), so the fixed engine is compared at the firmware's side.
 #include "tests/host_ref/cli_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -90,7 +91,7 @@ TEST_P(FirmwareAgreesWithFixed, FrameByFrame) {
             0);
   for (const char* engine : {"fixed", "firmware"})
     ASSERT_EQ(run_omninav("run --input " + clip + " --out " + (root / engine).string() + " --engine " + engine +
-                              " --no-progress",
+                              " --window 16 --no-progress",
                           root.string())
                   .status,
               0)

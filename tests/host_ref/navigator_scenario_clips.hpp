@@ -26,9 +26,10 @@ inline std::filesystem::path clip_root(const std::string& test_name) {
   return std::filesystem::temp_directory_path() / (test_name + "_" + std::to_string(getpid()));
 }
 
-// Renders `frames` frames of `scenario` and runs the navigator (FMEPF-100, seed 1) on them.
+// Renders `frames` frames of `scenario` and runs the navigator (FMEPF-100, seed 1, default options:
+// --window auto; auto_window false: --window 16) on them.
 inline ClipRun render_and_run(const std::filesystem::path& root, const std::string& scenario, int frames,
-                              bool auto_window = false) {
+                              bool auto_window = true) {
   ClipRun r;
   r.clip = (root / scenario).string();
   r.run = (root / (scenario + "_run")).string();

@@ -16,7 +16,7 @@ namespace {
 
 TEST(NavigatorSize, ALandmarkGrowingFromTenToSixtyPixelsKeepsOneTrack) {
   const auto root = test::clip_root("omninav_navigator_size_test");
-  const test::ClipRun r = test::render_and_run(root, "size_sweep", 208, /*auto_window=*/true);
+  const test::ClipRun r = test::render_and_run(root, "size_sweep", 208);  // default options
 
   double smallest = 1e9, largest = 0.0;
   std::map<int, TruthLandmark> truth1;
