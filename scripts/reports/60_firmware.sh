@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # reports/firmware.md (issue 10): the three engines (float reference, --engine fixed, --engine
-# firmware) side by side on the rendered scenarios with default options, the firmware's poses
+# firmware) side by side on the rendered scenarios at the firmware's default window (--window 16 for
+# all three: the firmware has no --window auto yet, the host engines' default), the firmware's poses
 # compared frame by frame with the fixed engine's, and the landmark_sequence paths over the truth.
 # Called by scripts/reports.sh from the repository root with OMNINAV set.
 set -euo pipefail
@@ -14,7 +15,7 @@ for scenario in $SCENARIOS; do
   for engine in float fixed firmware; do
     run="$WORK/runs/$scenario/$engine"
     echo "[firmware]   $scenario / $engine"
-    "$OMNINAV" run --input "$WORK/seq/$scenario" --out "$run" --engine "$engine" --seed 1 --force --no-progress >/dev/null
+    "$OMNINAV" run --input "$WORK/seq/$scenario" --out "$run" --engine "$engine" --window 16 --seed 1 --force --no-progress >/dev/null
     "$OMNINAV" eval --run "$run" --truth "$WORK/seq/$scenario" --json >"$run/eval.json"
   done
   rm -f "$WORK/seq/$scenario/frames.uyvy"  # the truth and the runs stay
