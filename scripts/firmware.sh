@@ -126,4 +126,10 @@ if frames > mem['DDR2_FRAMES'][1]: fail('frame buffers do not fit')
 PY
 say "linker command file: ranges = docs/dm6437_facts.md, no overlap, buffers fit"
 
+# 8. The release build with tic6x-elf-gcc beside the cl6x one (firmware/gcc/, toolchain: ./dev toolchain):
+#    the same source list as the TI build, an ELF for the DM6437 map (firmware/gcc/dm6437.ld mirrors
+#    dm6437.cmd), its map file, and the footprint: bytes per section and memory range, L2 use, the
+#    worst-case stack from -fstack-usage over the call graph.
+bash "$ROOT/firmware/gcc/build.sh" "$WORK/cmake.txt" "$BUILD/firmware_gcc" || fail "the tic6x-elf-gcc build of the firmware"
+
 say "NOT run: TI's cl6x (compile, software-pipeline report, link, .map) - see firmware/ti/README.md"

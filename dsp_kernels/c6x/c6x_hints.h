@@ -20,6 +20,12 @@
 #define OMNINAV_NASSERT(x) _nassert(x)
 #define OMNINAV_MUST_ITERATE(min, max, mult) _Pragma(OMNINAV_C6X_STRINGIFY(MUST_ITERATE(min, max, mult)))
 #define OMNINAV_ALWAYS_INLINE static inline
+#elif defined(__TMS320C6X__) && defined(__GNUC__)
+/* GCC on the C6x (tic6x-elf-gcc): the promise as _nassert's (no assert: the chip has no console),
+ * no trip-count pragma (GCC has none). */
+#define OMNINAV_NASSERT(x) ((x) ? (void)0 : __builtin_unreachable())
+#define OMNINAV_MUST_ITERATE(min, max, mult)
+#define OMNINAV_ALWAYS_INLINE static inline __attribute__((always_inline))
 #else
 #include <assert.h>
 #define OMNINAV_NASSERT(x) assert(x)

@@ -1,4 +1,5 @@
-/* C64x+ intrinsics for the kernels: TI's own on cl6x, a host emulation everywhere else.
+/* C64x+ intrinsics for the kernels: TI's own on cl6x, the instructions themselves on GCC for the C6x
+ * (tic6x-elf-gcc: c6x_intrinsics_gcc.h), a host emulation everywhere else.
  *
  * Semantics follow the C64x+ instruction set reference (SPRU732) and the C6000 compiler guide's
  * intrinsic table; byte k of a word is bits 8k..8k+7, halfword k is bits 16k..16k+15. 64-bit values
@@ -23,6 +24,8 @@
 
 #ifdef __TI_COMPILER_VERSION__
 #include <c6x.h>
+#elif defined(__TMS320C6X__) && defined(__GNUC__)
+#include "dsp_kernels/c6x/c6x_intrinsics_gcc.h"
 #else
 
 #include <stdint.h>
@@ -366,5 +369,5 @@ static inline unsigned _bitc4(unsigned a)
 }
 #endif
 
-#endif /* __TI_COMPILER_VERSION__ */
+#endif /* __TI_COMPILER_VERSION__, GCC on the C6x, host */
 #endif

@@ -25,17 +25,27 @@
 
 #else
 
+#define DM6437_READ(address) (*(volatile uint32_t *)(address))
+#define DM6437_WRITE(address, value) (*(volatile uint32_t *)(address) = (uint32_t)(value))
+#define DM6437_ADDRESS(pointer) ((uint32_t)(pointer))
+
+#if !defined(__TI_COMPILER_VERSION__) && defined(__TMS320C6X__) && defined(__GNUC__)
+/* tic6x-elf-gcc (firmware/gcc/): GCC has no cregister, so MVC itself (.S2 only, hence "b"). */
+static inline uint32_t dm6437_tscl_read(void) { uint32_t v; __asm__ volatile("mvc .s2 TSCL, %0" : "=b"(v)); return v; }
+static inline uint32_t dm6437_tsch_read(void) { uint32_t v; __asm__ volatile("mvc .s2 TSCH, %0" : "=b"(v)); return v; }
+#define DM6437_TSCL_READ() dm6437_tscl_read() /* reading TSCL latches TSCH */
+#define DM6437_TSCH_READ() dm6437_tsch_read()
+#define DM6437_TSCL_START() __asm__ volatile("mvc .s2 %0, TSCL" : : "b"(0u)) /* any write starts it */
+#else
 #ifdef __TI_COMPILER_VERSION__
 #include <c6x.h> /* cregister TSCL, TSCH: the time-stamp counter (SPRU732) */
 #else
 extern volatile unsigned int TSCL, TSCH; /* stand-ins for gcc's syntax check only */
 #endif
-#define DM6437_READ(address) (*(volatile uint32_t *)(address))
-#define DM6437_WRITE(address, value) (*(volatile uint32_t *)(address) = (uint32_t)(value))
-#define DM6437_ADDRESS(pointer) ((uint32_t)(pointer))
 #define DM6437_TSCL_READ() ((uint32_t)TSCL) /* reading TSCL latches TSCH */
 #define DM6437_TSCH_READ() ((uint32_t)TSCH)
 #define DM6437_TSCL_START() (TSCL = 0) /* any write starts the counter */
+#endif
 
 #endif
 

@@ -2,7 +2,7 @@
  * access goes through dm6437_access.h, so the SystemC model runs this very file against its
  * register models (OMNINAV_HAL_DM6437_MODEL). */
 #if defined(__TI_COMPILER_VERSION__) || defined(OMNINAV_HAL_DM6437_SYNTAX_CHECK) || \
-    defined(OMNINAV_HAL_DM6437_MODEL)
+    defined(OMNINAV_HAL_DM6437_MODEL) || defined(__TMS320C6X__)
 
 #include "firmware/hal/dm6437/hal_dm6437.h"
 

@@ -1,6 +1,6 @@
 /* The DM6437 program: HAL up, the paper's site table (fw_site_paper), then one pass of the frame
- * loop per video frame, forever (fw_frame_loop.h). cl6x only. */
-#if defined(__TI_COMPILER_VERSION__) || defined(OMNINAV_HAL_DM6437_SYNTAX_CHECK)
+ * loop per video frame, forever (fw_frame_loop.h). cl6x and tic6x-elf-gcc (firmware/gcc/) only. */
+#if defined(__TI_COMPILER_VERSION__) || defined(OMNINAV_HAL_DM6437_SYNTAX_CHECK) || defined(__TMS320C6X__)
 
 #include "firmware/app/fw_frame_loop.h"
 #include "firmware/hal/dm6437/hal_dm6437.h"
