@@ -1,7 +1,12 @@
 # SystemC/TLM-2.0 model of the DM6437. libsystemc defines main() and calls sc_main(), so the model
 # is its own program (omninav-sc); `omninav budget` runs it (one elaboration per process).
+# The tool's sources are removed by name, not by a pattern on the path: a clone inside a folder
+# named tool/ would otherwise lose every source.
 file(GLOB_RECURSE OMNINAV_SC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER OMNINAV_SC_SOURCES EXCLUDE REGEX "/tool/")
+file(GLOB_RECURSE OMNINAV_SC_TOOL_SOURCES_ALL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tool/*.cpp)
+if(OMNINAV_SC_TOOL_SOURCES_ALL)
+  list(REMOVE_ITEM OMNINAV_SC_SOURCES ${OMNINAV_SC_TOOL_SOURCES_ALL})
+endif()
 if(OMNINAV_SC_SOURCES)
   add_library(omninav_sc STATIC ${OMNINAV_SC_SOURCES})
   target_include_directories(omninav_sc PUBLIC ${PROJECT_SOURCE_DIR})

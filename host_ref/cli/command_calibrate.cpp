@@ -114,7 +114,8 @@ void add_calibrate(CLI::App& app) {
       ->capture_default_str();
   drive->add_option("--particles", o->particles, "particles per landmark for the tracker")->capture_default_str();
   drive->add_option("--seed", o->seed, "tracker seed")->capture_default_str();
-  drive->add_option("--frames", o->frames, "use at most this many frames (0: all)")->capture_default_str();
+  drive->add_option("--max-frames,--frames", o->frames, "use at most this many frames (0: all; as run --max-frames)")
+      ->capture_default_str();
   drive->add_flag("--force", o->force, "overwrite --out and --report");
   drive->add_flag("--no-progress", o->no_progress, "no progress line on stderr");
   drive->callback([o] { run_drive(*o); });

@@ -92,6 +92,10 @@ void run_eval(const EvalOptions& o) {
   const auto truth_poses = eval::load_truth_poses(required_file(o.truth_dir, kTruthPosesFile));
   const auto truth_landmarks = eval::load_truth_landmarks(required_file(o.truth_dir, kTruthLandmarksFile));
   const auto poses = eval::load_poses_csv(required_file(o.run_dir, "poses.csv"));
+  int last_run_frame = -1;
+  for (const auto& p : poses) last_run_frame = std::max(last_run_frame, p.frame);
+  // Before tracks.csv: a run of another sequence is named as such, not by a landmark it lacks.
+  eval::check_run_matches_truth(o.run_dir, o.truth_dir, last_run_frame, static_cast<int>(truth_poses.size()));
   // Landmark names in tracks.csv are those of the map the run used (summary.json "map"), else the
   // truth folder's map.
   std::optional<LandmarkMap> map;
@@ -102,8 +106,6 @@ void run_eval(const EvalOptions& o) {
     map = load_map_file(sequence_map_path(o.truth_dir, read_sequence_meta(o.truth_dir)));
   const auto tracks = eval::load_tracks_csv(required_file(o.run_dir, "tracks.csv"), map ? &*map : nullptr);
   const auto fps = eval::load_run_fps((fs::path(o.run_dir) / "summary.json").string());
-  int last_run_frame = -1;
-  for (const auto& p : poses) last_run_frame = std::max(last_run_frame, p.frame);
   for (const auto& t : tracks) last_run_frame = std::max(last_run_frame, t.frame);
   eval::check_run_matches_truth(o.run_dir, o.truth_dir, last_run_frame, static_cast<int>(truth_poses.size()));
 

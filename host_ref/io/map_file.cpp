@@ -1,6 +1,7 @@
 #include "host_ref/io/map_file.hpp"
 
 #include "host_ref/common/user_error.hpp"
+#include "host_ref/io/landmark_names.hpp"
 #include "host_ref/io/text_file.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -25,18 +26,13 @@ T field_as(const YAML::Node& node, const std::string& where, const char* key) {
   }
 }
 
-// A landmark's `id`: a name (a YAML scalar: A, "left door", 3). Returns the text and, for a
-// number, its value.
-std::pair<std::string, std::optional<int>> landmark_name(const YAML::Node& node, const std::string& where) {
+// A landmark's `id`: a name (a YAML scalar: A, "left door", 3); a plain number is also its value.
+LandmarkName landmark_name(const YAML::Node& node, const std::string& where) {
   const YAML::Node n = node["id"];
   if (!n) throw UserError(where + ": field 'id' is missing");
-  if (!n.IsScalar() || n.Scalar().empty())
-    throw UserError(where + ": field 'id' must be a name or a number (e.g. A or 1)");
+  if (!n.IsScalar()) throw UserError(where + ": field 'id' must be a name or a number (e.g. A or 1)");
   const std::string text = n.Scalar();
-  bool printable = true;
-  for (unsigned char c : text) printable = printable && c >= 0x20 && c != 0x7f;
-  if (!printable || text.find_first_of(",;\"\\") != std::string::npos)
-    throw UserError(where + ": id '" + text + "' holds , ; a quote, a backslash or a control character (ids go into CSV fields)");
+  check_landmark_name(text, where);
   int value = 0;
   if (n.Tag() != "!" && YAML::convert<int>::decode(n, value)) return {text, value};
   return {text, std::nullopt};
@@ -88,19 +84,14 @@ LandmarkMap parse_map_yaml(const std::string& text, const std::string& source) {
     }
   }
 
-  std::set<int> ids;
-  std::set<std::string> names;
-  std::vector<std::pair<std::string, bool>> name_of_landmark;  // in map order: name, is a number
-  int index = 0;
+  std::vector<LandmarkName> names;  // in map order
+  std::vector<std::string> wheres;
   for (const auto& node : root["landmarks"]) {
-    const std::string where = source + ": landmarks[" + std::to_string(index++) + "]";
+    const std::string where = source + ": landmarks[" + std::to_string(wheres.size()) + "]";
+    wheres.push_back(where);
     if (!node.IsMap()) throw UserError(where + ": expected a mapping {id, color, x, y, z}");
     Landmark l;
-    const auto [name, number] = landmark_name(node, where);
-    if (!names.insert(name).second || (number && !ids.insert(*number).second))
-      throw UserError(where + ": duplicate id " + name);
-    name_of_landmark.emplace_back(name, number.has_value());
-    l.id = number.value_or(0);  // a name that is not a number: an id below
+    names.push_back(landmark_name(node, where));
     l.color = field_as<std::string>(node, where, "color");
     l.position = {field_as<double>(node, where, "x"), field_as<double>(node, where, "y"),
                   field_as<double>(node, where, "z")};
@@ -109,17 +100,10 @@ LandmarkMap parse_map_yaml(const std::string& text, const std::string& source) {
     map.landmarks.push_back(l);
   }
   if (map.landmarks.empty()) throw UserError(source + ": field 'landmarks' is empty");
-  // Names that are not numbers get the next free ids, in file order (the trackers' and the
-  // firmware's integers; files show the names).
-  int next = 1;
+  const std::vector<int> ids = assign_landmark_ids(names, [&](std::size_t i) { return wheres[i]; });
   for (size_t i = 0; i < map.landmarks.size(); ++i) {
-    const auto& [name, is_number] = name_of_landmark[i];
-    if (!is_number) {
-      while (ids.count(next)) ++next;
-      map.landmarks[i].id = next;
-      ids.insert(next);
-    }
-    map.names[map.landmarks[i].id] = name;
+    map.landmarks[i].id = ids[i];
+    map.names[ids[i]] = names[i].text;
   }
 
   if (const YAML::Node pairs = root["pairs"]) {

@@ -31,7 +31,10 @@ void check_shape(const FlatShape& s, const std::string& where) {
 
 LandmarkMap Scenario::map() const {
   LandmarkMap m;
-  for (const auto& l : landmarks) m.landmarks.push_back({l.id, l.color, l.shape.centre});
+  for (const auto& l : landmarks) {
+    m.landmarks.push_back({l.id, l.color, l.shape.centre});
+    if (!l.name.empty()) m.names[l.id] = l.name;
+  }
   m.pairs = pairs;
   m.colors = colors;
   return m;
@@ -42,7 +45,7 @@ YuvColor landmark_yuv(const SceneLandmark& landmark, const std::vector<ColorBox>
   for (const auto& box : colors)
     if (box.name == landmark.color)
       return {plausible_luma(box.name), 0.5 * (box.u_lo + box.u_hi), 0.5 * (box.v_lo + box.v_hi)};
-  throw UserError("landmark " + std::to_string(landmark.id) + ": unknown colour '" + landmark.color + "'");
+  throw UserError("landmark " + landmark.shown_name() + ": unknown colour '" + landmark.color + "'");
 }
 
 void Scenario::validate(const std::string& source) const {
@@ -69,17 +72,18 @@ void Scenario::validate(const std::string& source) const {
   if (!(room.ceiling_z > lens)) throw UserError(s + "room: the ceiling must be above the lens");
   if (landmarks.empty()) throw UserError(s + "no landmarks");
   std::set<int> ids;
+  std::set<std::string> names;
   for (const auto& l : landmarks) {
-    const std::string where = s + "landmark " + std::to_string(l.id);
+    const std::string where = s + "landmark " + l.shown_name();
     check_shape(l.shape, where);
-    if (!ids.insert(l.id).second) throw UserError(where + ": duplicate id");
+    if (!ids.insert(l.id).second || !names.insert(l.shown_name()).second) throw UserError(where + ": duplicate id");
     if (!(l.shape.centre.z() > lens && l.shape.centre.z() <= room.ceiling_z))
       throw UserError(where + ": z must be above the lens and at or below the ceiling");
     landmark_yuv(l, colors);
   }
   for (const auto& p : pairs)
     if (!ids.count(p.first) || !ids.count(p.second) || p.first == p.second)
-      throw UserError(s + "pair [" + std::to_string(p.first) + ", " + std::to_string(p.second) + "] is not two known landmarks");
+      throw UserError(s + "pair [" + map().name_of(p.first) + ", " + map().name_of(p.second) + "] is not two known landmarks");
   if (trajectory.waypoints.empty()) throw UserError(s + "trajectory: no waypoints");
   for (size_t i = 0; i < trajectory.waypoints.size(); ++i) {
     const Waypoint& w = trajectory.waypoints[i];

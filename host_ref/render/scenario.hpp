@@ -32,11 +32,14 @@ struct YuvColor {
 };
 
 struct SceneLandmark {
-  int id = 0;
+  int id = 0;         // the integer the trackers use (landmark_names.hpp)
+  std::string name;   // as files show it, e.g. A; empty: the decimal id
   std::string color;  // colour class (Table 1 unless the scenario's colors override it)
   FlatShape shape;
   bool has_yuv = false;  // else: the centre of the class's UV box and a plausible Y (landmark_yuv)
   YuvColor yuv;
+
+  std::string shown_name() const { return name.empty() ? std::to_string(id) : name; }
 };
 
 struct Room {

@@ -1,12 +1,14 @@
 #include "host_ref/render/scenario_file.hpp"
 
 #include "host_ref/common/user_error.hpp"
+#include "host_ref/io/landmark_names.hpp"
 #include "host_ref/io/text_file.hpp"
 #include "host_ref/render/builtin_scenarios.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <limits>
 #include <set>
 
 namespace omninav::render {
@@ -47,7 +49,9 @@ json yaml_to_json(const YAML::Node& node) {
 // reported as errors.
 class Fields {
  public:
-  Fields(const json& j, std::string where) : j_(j), where_(std::move(where)) {
+  // `top_level`: `where` is the file, and a field is named "FILE: key" (nested: "FILE: a.b").
+  Fields(const json& j, std::string where, bool top_level = false)
+      : j_(j), where_(std::move(where)), separator_(top_level ? ": " : ".") {
     if (!j_.is_object()) throw UserError(where_ + ": expected a mapping");
   }
   ~Fields() noexcept(false) {
@@ -66,7 +70,7 @@ class Fields {
     used_.insert(key);
     return j_.at(key);
   }
-  std::string where(const char* key) const { return where_ + "." + key; }
+  std::string where(const char* key) const { return where_ + separator_ + key; }
 
   template <typename T>
   void get(const char* key, T& out) {
@@ -95,8 +99,41 @@ class Fields {
  private:
   const json& j_;
   std::string where_;
+  const char* separator_;
   std::set<std::string> used_;
 };
+
+// A landmark's `id` in a scenario: a name (a string: A) or an integer (its value too).
+LandmarkName landmark_name(const json& id, const std::string& where) {
+  if (id.is_number_integer()) {
+    const long long value = id.get<long long>();
+    if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+      throw UserError(where + ": out of range");
+    return {std::to_string(value), static_cast<int>(value)};
+  }
+  if (!id.is_string()) throw UserError(where + ": must be a name or an integer (e.g. A or 1)");
+  const std::string text = id.get<std::string>();
+  check_landmark_name(text, where);
+  return {text, std::nullopt};
+}
+
+json landmark_id_json(const SceneLandmark& l) { return l.name.empty() ? json(l.id) : json(l.name); }
+
+// One end of a pair: the landmark's name or number, written as its `id` was.
+json pair_end_json(const Scenario& s, int id) {
+  for (const auto& l : s.landmarks)
+    if (l.id == id) return landmark_id_json(l);
+  return id;
+}
+
+int pair_end(const LandmarkMap& map, const json& end, const std::string& where) {
+  const std::string text = end.is_string()           ? end.get<std::string>()
+                           : end.is_number_integer() ? std::to_string(end.get<long long>())
+                                                     : std::string();
+  const std::optional<int> id = text.empty() ? std::nullopt : map.id_of(text);
+  if (!id) throw UserError(where + ": " + (text.empty() ? end.dump() : text) + " is not a landmark's id");
+  return *id;
+}
 
 std::string shape_name(Shape s) { return s == Shape::Disc ? "disc" : "square"; }
 
@@ -227,13 +264,13 @@ nlohmann::json scenario_to_json(const Scenario& s) {
   json landmarks = json::array();
   for (const auto& l : s.landmarks) {
     json j = shape_json(l.shape, true);
-    j["id"] = l.id;
+    j["id"] = landmark_id_json(l);
     j["color"] = l.color;
     if (l.has_yuv) j["yuv"] = {l.yuv.y, l.yuv.u, l.yuv.v};
     landmarks.push_back(j);
   }
   json pairs = json::array();
-  for (const auto& p : s.pairs) pairs.push_back({p.first, p.second});
+  for (const auto& p : s.pairs) pairs.push_back({pair_end_json(s, p.first), pair_end_json(s, p.second)});
   json colors = json::object();
   for (const auto& b : s.colors) colors[b.name] = {{"u", {b.u_lo, b.u_hi}}, {"v", {b.v_lo, b.v_hi}}};
   json waypoints = json::array();
@@ -287,7 +324,7 @@ namespace {
 // it must run out of scope here, not after a returned Scenario exists (a destructor throwing
 // after the return value is built leaks that value: CWG 2176, found by fuzz/scenario_file).
 void read_scenario(const json& j, const std::string& source, Scenario& s) {
-  Fields f(j, source);
+  Fields f(j, source, true);
   s.camera = EquidistantParams{};
   s.colors = table1_color_boxes();
   if (f.has("base")) {
@@ -333,24 +370,34 @@ void read_scenario(const json& j, const std::string& source, Scenario& s) {
     if (!items.is_array()) throw UserError(f.where("landmarks") + ": expected a list");
     s.landmarks.clear();
     s.pairs.clear();  // the base's pairs name the base's landmarks
+    std::vector<LandmarkName> names;
     for (size_t i = 0; i < items.size(); ++i) {
       Fields item(items[i], f.where("landmarks") + "[" + std::to_string(i) + "]");
       SceneLandmark l;
       l.shape.size_m = 0.2;
-      l.id = item.require<int>("id");
+      if (!item.has("id")) throw UserError(item.where("id") + ": missing");
+      names.push_back(landmark_name(item.at("id"), item.where("id")));
       l.color = item.require<std::string>("color");
       l.shape.centre.z() = item.require<double>("z");
       read_shape(item, l.shape, true);
       if (item.has("yuv")) l.has_yuv = true, l.yuv = read_yuv(item);
       s.landmarks.push_back(l);
     }
+    const std::vector<int> ids =
+        assign_landmark_ids(names, [&](std::size_t i) { return f.where("landmarks") + "[" + std::to_string(i) + "]"; });
+    for (size_t i = 0; i < ids.size(); ++i) {
+      s.landmarks[i].id = ids[i];
+      s.landmarks[i].name = names[i].number ? "" : names[i].text;
+    }
   }
   if (f.has("pairs")) {
+    const json& pairs = f.at("pairs");
+    const LandmarkMap named = s.map();
     s.pairs.clear();
-    try {
-      for (const auto& p : f.at("pairs")) s.pairs.emplace_back(p.at(0).get<int>(), p.at(1).get<int>());
-    } catch (const json::exception&) {
-      throw UserError(f.where("pairs") + ": expected [[id, id], ...]");
+    if (!pairs.is_array()) throw UserError(f.where("pairs") + ": expected [[id, id], ...]");
+    for (const auto& p : pairs) {
+      if (!p.is_array() || p.size() != 2) throw UserError(f.where("pairs") + ": expected [[id, id], ...]");
+      s.pairs.emplace_back(pair_end(named, p[0], f.where("pairs")), pair_end(named, p[1], f.where("pairs")));
     }
   }
   if (f.has("trajectory")) {

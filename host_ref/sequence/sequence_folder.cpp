@@ -94,7 +94,7 @@ std::string sequence_map_path(const std::string& dir, const SequenceMeta& meta) 
 
 SequenceWriter::SequenceWriter(const std::string& dir, const SequenceMeta& meta, const EquidistantParams& camera,
                                const LandmarkMap& map, const SequenceWriterOptions& options)
-    : dir_(dir), meta_(meta), options_(options) {
+    : dir_(dir), meta_(meta), map_(map), options_(options) {
   prepare_folder(dir, options.force);
   meta_.width = camera.width;
   meta_.height = camera.height;
@@ -126,7 +126,7 @@ void SequenceWriter::write(const Frame& frame, const TruthPose& pose, const std:
   const cv::Mat packed = frame.uyvy.isContinuous() ? frame.uyvy : frame.uyvy.clone();
   frames_.write(reinterpret_cast<const char*>(packed.data), static_cast<std::streamsize>(packed.total() * 2));
   poses_ << truth_pose_csv_row(pose) << "\n";
-  for (const auto& l : landmarks) landmarks_ << truth_landmark_csv_row(l) << "\n";
+  for (const auto& l : landmarks) landmarks_ << truth_landmark_csv_row(l, map_) << "\n";
   if (!frames_ || !poses_ || !landmarks_) throw UserError(dir_ + ": write failed (disk full?)");
   if (preview_ || options_.pngs) {
     const cv::Mat bgr = uyvy_to_bgr(frame.uyvy);

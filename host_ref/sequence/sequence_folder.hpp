@@ -80,6 +80,7 @@ class SequenceWriter {
  private:
   std::string dir_;
   SequenceMeta meta_;
+  LandmarkMap map_;  // names the truth rows' landmarks
   SequenceWriterOptions options_;
   std::ofstream frames_, poses_, landmarks_;
   std::unique_ptr<cv::VideoWriter> preview_;

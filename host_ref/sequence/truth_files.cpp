@@ -1,11 +1,14 @@
 #include "host_ref/sequence/truth_files.hpp"
 
 #include "host_ref/common/user_error.hpp"
+#include "host_ref/io/map_file.hpp"
+#include "host_ref/sequence/sequence_folder.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace omninav {
@@ -73,8 +76,8 @@ std::string truth_pose_csv_row(const TruthPose& p) {
          fixed(p.theta_deg, 6);
 }
 
-std::string truth_landmark_csv_row(const TruthLandmark& l) {
-  return std::to_string(l.frame) + "," + std::to_string(l.id) + "," + fixed(l.u, 4) + "," + fixed(l.v, 4) + "," +
+std::string truth_landmark_csv_row(const TruthLandmark& l, const LandmarkMap& map) {
+  return std::to_string(l.frame) + "," + map.name_of(l.id) + "," + fixed(l.u, 4) + "," + fixed(l.v, 4) + "," +
          (l.visible ? "1" : "0") + "," + fixed(l.cu, 4) + "," + fixed(l.cv, 4) + "," + (l.in_view ? "1" : "0") +
          "," + fixed(l.occluded_frac, 4) + "," + fixed(l.area_px, 3);
 }
@@ -91,11 +94,25 @@ std::vector<TruthPose> read_truth_poses(const std::string& dir_or_file) {
 
 std::vector<TruthLandmark> read_truth_landmarks(const std::string& dir_or_file) {
   std::vector<TruthLandmark> landmarks;
-  read_csv(resolve(dir_or_file, kTruthLandmarksFile), kTruthLandmarksHeader, 10,
+  const std::string path = resolve(dir_or_file, kTruthLandmarksFile);
+  std::optional<LandmarkMap> map;  // map.yaml beside the file, read at the first name that is not a number
+  const auto id_of = [&](const std::string& name, const std::string& where) {
+    if (!name.empty() && name.find_first_not_of("0123456789-") == std::string::npos) return integer(name, where);
+    const std::string map_path = (std::filesystem::path(path).parent_path() / kMapFile).string();
+    if (!map) {
+      if (!std::filesystem::exists(map_path))
+        throw UserError(where + ": landmark '" + name + "' is a name and there is no " + kMapFile + " beside the file");
+      map = load_map_file(map_path);
+    }
+    const std::optional<int> id = map->id_of(name);
+    if (!id) throw UserError(where + ": landmark '" + name + "' is not in " + map_path);
+    return *id;
+  };
+  read_csv(path, kTruthLandmarksHeader, 10,
            [&](const std::vector<std::string>& f, const std::string& where) {
              TruthLandmark l;
              l.frame = integer(f[0], where);
-             l.id = integer(f[1], where);
+             l.id = id_of(f[1], where);
              l.u = number(f[2], where);
              l.v = number(f[3], where);
              l.visible = integer(f[4], where) != 0;

@@ -6,6 +6,7 @@
 //   t in seconds (centre of the exposure), x, y in metres (world frame), theta_deg counter-clockwise
 //   from world +x (docs/conventions.md).
 // truth_landmarks.csv:  frame,id,u,v,visible,cu,cv,in_view,occluded_frac,area_px
+//   id      the landmark's name as the folder's map.yaml gives it (A, or a number).
 //   One row per landmark whose centre lies inside the lens's field of view (others have no row).
 //   u,v     the projection of the landmark's centre through the camera model: the geometry the
 //           localizer inverts (compare localizer inputs with these).
@@ -21,6 +22,8 @@
 //   area_px the landmark's image area in pixels (sum of coverage, occluders not subtracted).
 // Numbers never NaN; values in fixed notation.
 #pragma once
+
+#include "algo/map/landmark_map.hpp"
 
 #include <string>
 #include <vector>
@@ -50,10 +53,11 @@ inline constexpr const char* kTruthPosesHeader = "frame,t,x,y,theta_deg";
 inline constexpr const char* kTruthLandmarksHeader = "frame,id,u,v,visible,cu,cv,in_view,occluded_frac,area_px";
 
 std::string truth_pose_csv_row(const TruthPose& pose);
-std::string truth_landmark_csv_row(const TruthLandmark& landmark);
+std::string truth_landmark_csv_row(const TruthLandmark& landmark, const LandmarkMap& map);
 
 // Readers take the sequence folder (or the CSV file itself); a UserError names the file and line
-// of anything malformed.
+// of anything malformed. A landmark name that is not a number is resolved through the map.yaml
+// beside truth_landmarks.csv.
 std::vector<TruthPose> read_truth_poses(const std::string& dir_or_file);
 std::vector<TruthLandmark> read_truth_landmarks(const std::string& dir_or_file);
 

@@ -127,6 +127,9 @@ std::vector<VectorCase> generate_vector_set() {
 void write_vector_set(const std::vector<VectorCase>& cases, const std::string& dir, bool force) {
   const fs::path root(dir);
   if (!force && fs::exists(root / "manifest.json")) throw UserError(root.string() + "/manifest.json exists (use --force to replace)");
+  // Nor into a folder of other files: nothing a user wrote gets vector files mixed in without --force.
+  if (!force && fs::is_directory(root) && !fs::is_empty(root))
+    throw UserError(root.string() + ": folder exists, is not empty and holds no vector set (use --force to write into it)");
   std::error_code ec;
   fs::create_directories(root, ec);
   if (ec) throw UserError("cannot create " + root.string() + ": " + ec.message());

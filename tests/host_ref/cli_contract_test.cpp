@@ -114,11 +114,13 @@ TEST(CliContract, BadInputsOfEveryKindAreOneLineAndStatus2) {
       "track --input " + d + "/fake.mp4 --init 1,1,10,10 --out " + d + "/t",
       // an output that exists, without --force
       "uart-decode --input " + d + "/uart.bin --out " + d + "/exists.csv",
+      "vectors --out " + d,  // a folder of other files, no vector set in it
       // empty input
       "uart-decode --input " + d + "/uart.bin --out " + d + "/new.csv",
   };
   for (const std::string& args : cases) expect_user_error(args, dir);
   EXPECT_EQ(test::slurp((dir / "exists.csv").string()), "keep me\n");
+  EXPECT_FALSE(fs::exists(dir / "manifest.json"));
 }
 
 TEST(CliContract, HelpShowsDefaultsAndRequiredOptions) {

@@ -92,6 +92,54 @@ TEST_F(EvalNamesCli, LandmarkNamesFlowThroughRunAndEval) {
   EXPECT_TRUE(j["landmarks"].contains("A")) << j["landmarks"].dump();
 }
 
+// Replaces every `from` in `text` by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST_F(EvalNamesCli, ScenarioLandmarkNamesReachTheRenderedTruthAndEval) {
+  // paper_path with its landmarks named as the paper does: the same pixels as `a` (names are not
+  // geometry), truth and map by name, and eval reads that truth.
+  std::ofstream(root() / "named.yaml") << "base: paper_path\nlandmarks:\n"
+                                          "  - {id: A, color: red, x: 0.0, y: 0.0, z: 2.56, size: 0.25}\n"
+                                          "  - {id: B, color: yellow, x: 2.65, y: 0.0, z: 2.49, size: 0.25}\n"
+                                          "pairs: [[A, B]]\n";
+  const auto render = run_omninav("render --scenario " + r() + "/named.yaml --frames 24 --out " + r() + "/named", r());
+  ASSERT_EQ(render.status, 0) << render.err;
+  EXPECT_EQ(slurp(r() + "/named/frames.uyvy"), slurp(r() + "/a/frames.uyvy"));
+  const std::string truth = slurp(r() + "/named/truth_landmarks.csv");
+  const eval::CsvTable rows = eval::CsvTable::load(r() + "/named/truth_landmarks.csv");
+  const eval::CsvTable numbered_rows = eval::CsvTable::load(r() + "/a/truth_landmarks.csv");
+  ASSERT_GT(rows.rows(), 24u);
+  ASSERT_EQ(rows.rows(), numbered_rows.rows());
+  for (std::size_t i = 0; i < rows.rows(); ++i) {
+    EXPECT_EQ(rows.text(i, "id"), numbered_rows.text(i, "id") == "1" ? "A" : "B") << "row " << i;
+    EXPECT_EQ(rows.text(i, "u"), numbered_rows.text(i, "u")) << "row " << i;
+  }
+  EXPECT_NE(slurp(r() + "/named/map.yaml").find("[A, B]"), std::string::npos);
+  // The folder's meta.json re-renders the same named sequence.
+  const auto again = run_omninav("render --scenario " + r() + "/named/meta.json --out " + r() + "/named_again", r());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(slurp(r() + "/named_again/truth_landmarks.csv"), truth);
+  ASSERT_EQ(run_omninav("run --input " + r() + "/named --out " + r() + "/run_named_scene --no-progress", r()).status, 0);
+  const auto e = run_omninav("eval --run " + r() + "/run_named_scene --truth " + r() + "/named --json", r());
+  ASSERT_EQ(e.status, 0) << e.err;
+  const auto j = nlohmann::json::parse(e.out);
+  ASSERT_TRUE(j["landmarks"].contains("A")) << j["landmarks"].dump();
+  // Numbers still name landmarks; a pair naming no landmark, a repeated name: one line, exit 2.
+  for (const std::string& bad : {std::string("pairs: [[A, C]]"), std::string("pairs: [[A]]")}) {
+    std::ofstream(root() / "bad.yaml") << replaced(slurp(r() + "/named.yaml"), "pairs: [[A, B]]", bad);
+    const auto refused = run_omninav("render --scenario " + r() + "/bad.yaml --frames 2 --out " + r() + "/bad", r());
+    EXPECT_EQ(refused.status, 2) << bad;
+    EXPECT_EQ(test::line_count(refused.err), 1) << refused.err;
+  }
+  std::ofstream(root() / "dup.yaml") << replaced(slurp(r() + "/named.yaml"), "id: B", "id: A");
+  const auto dup = run_omninav("render --scenario " + r() + "/dup.yaml --frames 2 --out " + r() + "/dup", r());
+  EXPECT_EQ(dup.status, 2);
+  EXPECT_NE(dup.err.find("duplicate id A"), std::string::npos) << dup.err;
+}
+
 TEST_F(EvalNamesCli, LocalizeReadsNamedObservationsAndTimesFromFps) {
   const std::string obs = r() + "/obs.csv";
   // Frame 0: the paper's two landmarks seen near the image centre; frame 1: only A.
