@@ -17,7 +17,8 @@ function(omninav_test_suite layer)
   omninav_warnings(${target})
   # GoogleTest's macros declare names that -Wshadow flags in every TEST_P; the code under test keeps it.
   target_compile_options(${target} PRIVATE -Wno-shadow)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # The layer is each test's label: `ctest -L algo` (the CI's asan subset selects by layer).
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${layer})
 endfunction()
 
 omninav_test_suite(dsp_kernels omninav_kernels omninav_kernels_census GTest::gtest_main)

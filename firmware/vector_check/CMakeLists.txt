@@ -12,3 +12,6 @@ add_test(NAME VectorCheck.TiBuildFilesAgreeAndTheirSourcesAreStrictC89
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ti/check_ti_files.sh)
 add_test(NAME VectorCheck.ACorruptedExpectedArrayIsCaughtAndNamed
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corrupted_vector_fails.sh $<TARGET_FILE:vector_check> ${PROJECT_SOURCE_DIR}/vectors)
+set_tests_properties(VectorCheck.EveryCommittedVectorAndRandomCasesBothForms
+                     VectorCheck.TiBuildFilesAgreeAndTheirSourcesAreStrictC89
+                     VectorCheck.ACorruptedExpectedArrayIsCaughtAndNamed PROPERTIES LABELS vector_check)

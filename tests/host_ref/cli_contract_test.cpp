@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -132,6 +133,29 @@ TEST(CliContract, HelpShowsDefaultsAndRequiredOptions) {
   EXPECT_NE(budget.out.find("REQUIRED"), std::string::npos) << budget.out;
   const auto uart = run_omninav("uart-decode --help", dir.string());
   EXPECT_NE(uart.out.find("--input"), std::string::npos) << uart.out;
+}
+
+// Every `omninav ...` example of the README: its command exists and each option it shows is in that
+// command's --help (the README once showed `vectors --check vectors`, which did not parse).
+TEST(CliContract, EveryOptionTheReadmeShowsIsInItsCommandsHelp) {
+  const fs::path dir = scratch("cli_contract_readme");
+  const std::string readme = test::slurp(std::string(OMNINAV_SOURCE_DIR) + "/README.md");
+  const std::regex example("`omninav ([^`]*)`"), option("--[a-z0-9][a-z0-9-]*");
+  int examples = 0, options = 0;
+  for (auto it = std::sregex_iterator(readme.begin(), readme.end(), example); it != std::sregex_iterator(); ++it) {
+    std::istringstream words((*it)[1].str());
+    std::string command, sub;
+    words >> command;
+    if (command == "calibrate" || command == "colors") words >> sub, command += " " + sub;
+    const auto help = run_omninav(command + " --help", dir.string());
+    ASSERT_EQ(help.status, 0) << "README example: omninav " << (*it)[1] << "\n" << help.err;
+    ++examples;
+    const std::string text = (*it)[1].str();
+    for (auto o = std::sregex_iterator(text.begin(), text.end(), option); o != std::sregex_iterator(); ++o, ++options)
+      EXPECT_NE(help.out.find(o->str()), std::string::npos) << "README: omninav " << text << ": " << o->str();
+  }
+  EXPECT_GE(examples, 12);  // the README's table of what a user runs
+  EXPECT_GE(options, 40);
 }
 
 TEST(CliContract, OldOptionSpellingsStillWork) {
