@@ -3,6 +3,8 @@
 // set is small; and the regeneration check passes (`omninav vectors --out vectors --check`).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -84,7 +86,8 @@ TEST(VectorsRegeneration, CommittedVectorsRegenerateByteForByte) {
 }
 
 TEST(VectorsRegeneration, CheckNamesTheFirstDifference) {
-  const auto tmp = std::filesystem::temp_directory_path() / "omninav-vectors-tamper-test";
+  // Per process: a shared /tmp name let two checkouts' test runs delete each other's copy.
+  const auto tmp = std::filesystem::temp_directory_path() / ("omninav-vectors-tamper-test-" + std::to_string(getpid()));
   std::filesystem::remove_all(tmp);
   std::filesystem::copy(kVectors, tmp, std::filesystem::copy_options::recursive);
   {  // flip one byte of one expected output
