@@ -14,5 +14,5 @@ omninav_warnings(omninav_host)
 # Commands register themselves (cli/command_registry.hpp), so the objects are linked directly.
 file(GLOB OMNINAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(omninav ${OMNINAV_CLI_SOURCES})
-target_link_libraries(omninav PRIVATE omninav_host CLI11::CLI11)
+target_link_libraries(omninav PRIVATE omninav_host omninav_c64x_iss CLI11::CLI11)
 omninav_warnings(omninav)

@@ -23,6 +23,7 @@ endfunction()
 
 omninav_test_suite(dsp_kernels omninav_kernels omninav_kernels_census GTest::gtest_main)
 omninav_test_suite(algo omninav_algo GTest::gtest_main)
+omninav_test_suite(c64x_iss omninav_c64x_iss GTest::gtest_main)
 omninav_test_suite(host_ref omninav_host GTest::gtest_main)
 if(OMNINAV_BUILD_SYSTEMC AND TARGET omninav_sc)
   # SystemC's library calls sc_main: the suite defines it (tests/systemc_model/sc_main.cpp).

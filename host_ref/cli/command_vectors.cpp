@@ -2,7 +2,10 @@
 // (host_ref/vectors/vector_set.hpp); --force over an existing set prints every array that changed
 // ("changed: kernel/case array (role): ..."). `--check [DIR]` regenerates into a temporary folder
 // and compares byte for byte with DIR (default: --out), exit 1 with the first difference named;
-// with both --out and --check DIR the fresh set is also written to --out.
+// with both --out and --check DIR the fresh set is also written to --out. `--check DIR --on iss`
+// instead runs the kernels' C64x+ build (firmware/vector_check for tic6x-elf-gcc) on the
+// instruction-set simulator over DIR plus --random N seeded cases per kernel (docs/c64x_iss.md).
+#include "c64x_iss/vector_check_on_iss.hpp"
 #include "host_ref/cli/command_registry.hpp"
 #include "host_ref/common/user_error.hpp"
 #include "host_ref/vectors/vector_set.hpp"
@@ -15,7 +18,8 @@ namespace omninav::cli {
 namespace {
 
 struct VectorsOptions {
-  std::string out, check_dir;
+  std::string out, check_dir, on = "host";
+  unsigned long random = 5000, seed = 12;
   bool check = false;
   bool force = false;
 };
@@ -29,8 +33,22 @@ void add_vectors(CLI::App& app) {
                            ->expected(0, 1)
                            ->type_name("[DIR]");
   app.add_flag("--force", o->force, "replace an existing vector set");
+  app.add_option("--on", o->on, "where --check runs the kernels: host (regenerate and compare) or iss "
+                                "(their C64x+ machine code on the simulator)")
+      ->check(CLI::IsMember({"host", "iss"}))
+      ->capture_default_str();
+  app.add_option("--random", o->random, "with --on iss: seeded random cases per kernel")->capture_default_str();
+  app.add_option("--seed", o->seed, "with --on iss: seed of the random cases")->capture_default_str();
   app.callback([o, check] {
     o->check = check->count() > 0;
+    if (o->on == "iss") {
+      if (!o->check || o->check_dir.empty()) throw UserError("vectors: --on iss needs --check DIR");
+      try {
+        std::exit(c64x::vector_check_on_iss(o->check_dir, o->random, o->seed, std::cout));
+      } catch (const std::invalid_argument& e) {
+        throw UserError(e.what());
+      }
+    }
     if (!o->check && o->out.empty()) throw UserError("vectors: --out DIR is required (or --check DIR)");
     if (o->check && o->check_dir.empty() && o->out.empty()) throw UserError("vectors: --check needs a folder (--check DIR or --out DIR)");
     if (o->check && !o->check_dir.empty() && !o->out.empty()) {  // write a fresh set too

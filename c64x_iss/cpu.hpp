@@ -1,0 +1,130 @@
+// Cycle-level C64x+ core (SPRU732 chapters 3-4, 7): execute packets issue in one cycle with every
+// operand read before any result of the packet is written; results land after the operation's
+// fixed delay slots (loads 4, 16x16 multiplies 1, 32-bit multiplies and dot products 3); a branch
+// takes effect after 5 delay slots; NOP n and the NOPs of BNOP/ADDKPC/CALLP stall the issue and end
+// early when a branch lands; predication on A0-A2/B0-B2; the SPLOOP buffer; TSCL/TSCH.
+// Memory is reached through Memory (flat, or a cache model later); the core has no caches of its
+// own and no interrupts (docs/c64x_iss.md lists what is left out).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "c64x_iss/decoder.hpp"
+#include "c64x_iss/memory.hpp"
+
+namespace omninav::c64x {
+
+struct ExecutionError : std::runtime_error {
+  explicit ExecutionError(const std::string& what) : std::runtime_error(what) {}
+};
+
+// Control register numbers (SPRU732 table 2-9, the crlo field of MVC).
+enum ControlRegister : uint8_t {
+  kAmr = 0x00, kCsr = 0x01, kIfr = 0x02, kIcr = 0x03, kIer = 0x04, kIstp = 0x05, kIrp = 0x06,
+  kNrp = 0x07, kTscl = 0x0a, kTsch = 0x0b, kIlc = 0x0d, kRilc = 0x0e, kRep = 0x0f, kDnum = 0x11,
+  kSsr = 0x15, kGfpgfr = 0x18, kTsr = 0x1a, kItsr = 0x1b, kNtsr = 0x1c,
+};
+constexpr uint32_t kCsrSat = 1u << 9;
+
+struct ExecutePacket {
+  uint32_t address = 0, next = 0;
+  uint8_t count = 0;   // instructions
+  uint8_t cycles = 1;  // issue cycles including multicycle NOPs
+  bool loop_control = false;  // holds SPLOOP/SPKERNEL/SPMASK (the loop buffer looks at it)
+  mutable const ExecutePacket* successor = nullptr;  // the packet at `next`, once looked up
+  Insn insns[8];
+};
+
+enum class StopReason { ReachedAddress, Breakpoint, Idle, CycleLimit };
+
+class Cpu {
+ public:
+  explicit Cpu(Memory& memory);
+
+  uint32_t reg(unsigned r) const { return regs_[r]; }
+  void set_reg(unsigned r, uint32_t value) { regs_[r] = value; }
+  uint32_t control(unsigned c) const;
+  void set_control(unsigned c, uint32_t value) { ctrl_[c & 31u] = value; }
+  uint32_t pc() const { return pc_; }
+  void set_pc(uint32_t address);
+  uint64_t cycles() const { return cycle_; }
+  uint64_t instructions() const { return instructions_; }
+
+  // Runs execute packets until the program counter reaches stop_address (e.g. the return
+  // sentinel of a call; writes still in flight are then completed), a breakpoint (before that
+  // packet executes: step() past it to go on), IDLE, or max_cycles more cycles.
+  StopReason run(uint32_t stop_address, uint64_t max_cycles);
+  void set_breakpoints(std::vector<uint32_t> addresses) { breakpoints_ = std::move(addresses); }
+  // Executes exactly one execute packet (its issue cycle and NOP cycles).
+  void step();
+
+  // The decoded execute packet at address (decoding on first use). Throws DecodeError.
+  const ExecutePacket& packet_at(uint32_t address);
+
+ private:
+  struct Write {
+    uint8_t reg;
+    uint32_t value;
+  };
+  struct Slot {
+    uint8_t count = 0;
+    bool branch = false;
+    uint32_t target = 0;
+    Write writes[48];
+  };
+
+  void issue(const Insn& in);
+  void issue_packet(const ExecutePacket& p, unsigned mask_units);
+  void load_store(const Insn& in);
+  void schedule(uint8_t reg, uint32_t value, unsigned delay);
+  void schedule_pair(uint8_t even, uint64_t value, unsigned delay);
+  void branch_to(uint32_t target);
+  bool end_cycle();  // commits the writes due now; true when a branch lands
+  void drain();
+  bool predicate_true(const Insn& in) const;
+  uint64_t read_long(uint8_t r, bool is_signed) const;
+  ExecutePacket decode_packet(uint32_t address);
+
+  // SPLOOP buffer (SPRU732 chapter 7).
+  struct LoopBuffer {
+    bool recording = false;     // first iteration being fetched and copied into the buffer
+    bool draining = false;      // SPKERNEL passed: no more fetch, the buffer finishes the loop
+    Op kind = Op::SPLOOP;
+    unsigned ii = 1;
+    uint32_t body_cycles = 0;   // cycles recorded so far (= iteration length once done)
+    uint32_t started = 0;       // iterations started
+    uint32_t total = 0;         // iterations to run
+    uint64_t start_cycle = 0;
+    uint32_t exit_address = 0;  // the packet after the SPKERNEL packet
+    std::vector<std::pair<uint32_t, const ExecutePacket*>> body;  // (body cycle, packet)
+  };
+  bool loop_cycle();  // issues the buffered instructions of this cycle; true while the loop runs
+  void sploop_begin(const Insn& in);
+
+  Memory& memory_;
+  std::array<uint32_t, 64> regs_{};
+  std::array<uint32_t, 32> ctrl_{};
+  uint32_t pc_ = 0;
+  uint64_t cycle_ = 0;
+  uint64_t instructions_ = 0;
+  bool idle_ = false;
+  std::array<Slot, 8> slots_{};
+  LoopBuffer loop_;
+  std::unordered_map<uint32_t, std::unique_ptr<ExecutePacket>> packets_;
+  const ExecutePacket* last_ = nullptr;  // the packet step() executed last
+  // Direct-mapped cache of decoded packets by address, in front of packets_ (branch targets).
+  struct CachedPacket {
+    uint32_t address = 1;  // never a packet address (not word aligned)
+    const ExecutePacket* packet = nullptr;
+  };
+  std::array<CachedPacket, 4096> recent_{};
+  std::vector<uint32_t> breakpoints_;
+};
+
+}  // namespace omninav::c64x

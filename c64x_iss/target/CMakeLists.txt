@@ -1,0 +1,50 @@
+# The C64x+ build of firmware/vector_check and every kernel, for the ISS (docs/c64x_iss.md), made
+# with the tic6x-elf toolchain `./dev toolchain` caches outside the repository
+# (scripts/toolchain/versions.sh names it; -DOMNINAV_TIC6X_PREFIX=DIR points elsewhere). Without a
+# complete toolchain nothing here is built and no ISS-on-kernels test exists; the ISS's own tests
+# (tests/c64x_iss) never need it.
+if(NOT OMNINAV_TIC6X_PREFIX)
+  if(DEFINED ENV{OMNINAV_TOOLCHAIN_CACHE})
+    set(_tc_cache $ENV{OMNINAV_TOOLCHAIN_CACHE})
+  elseif(DEFINED ENV{XDG_CACHE_HOME})
+    set(_tc_cache $ENV{XDG_CACHE_HOME}/omninav)
+  else()
+    set(_tc_cache $ENV{HOME}/.cache/omninav)
+  endif()
+  file(GLOB _tc_stamps ${_tc_cache}/tic6x-elf-*/.omninav-toolchain-complete)
+  if(_tc_stamps)
+    list(SORT _tc_stamps)
+    list(GET _tc_stamps -1 _tc_stamp)
+    get_filename_component(OMNINAV_TIC6X_PREFIX ${_tc_stamp} DIRECTORY)
+  endif()
+endif()
+set(OMNINAV_TIC6X_GCC ${OMNINAV_TIC6X_PREFIX}/bin/tic6x-elf-gcc)
+if(NOT OMNINAV_TIC6X_PREFIX OR NOT EXISTS ${OMNINAV_TIC6X_GCC})
+  message(STATUS "c64x_iss: no tic6x-elf toolchain (./dev toolchain): the kernels' C64x+ build is skipped")
+  return()
+endif()
+message(STATUS "c64x_iss: tic6x-elf toolchain ${OMNINAV_TIC6X_PREFIX}")
+
+file(GLOB_RECURSE _kernel_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/dsp_kernels/*.c)
+set(_vc ${PROJECT_SOURCE_DIR}/firmware/vector_check)
+set(_sources ${_vc}/vector_check.c ${_vc}/vc_case.c ${_vc}/vc_kernels.c ${_kernel_sources})
+set(_elf ${CMAKE_BINARY_DIR}/c64x/vector_check.elf)
+set(_listing ${CMAKE_BINARY_DIR}/c64x/vector_check.lst)
+# -O3 for the C64x+ (GCC's C6X port; no -fmodulo-sched, so no SPLOOP: docs/c64x_iss.md).
+set(OMNINAV_C64X_CFLAGS -march=c64x+ -O3 -std=gnu99 -I${PROJECT_SOURCE_DIR} CACHE STRING "tic6x-elf-gcc flags of the ISS build")
+add_custom_command(OUTPUT ${_elf} ${_listing}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/c64x
+  COMMAND ${OMNINAV_TIC6X_GCC} ${OMNINAV_C64X_CFLAGS} -include ${CMAKE_CURRENT_SOURCE_DIR}/iss_clock.h
+          ${_sources} -T ${CMAKE_CURRENT_SOURCE_DIR}/iss.ld -Wl,--no-warn-rwx-segments -Wl,-Map=${CMAKE_BINARY_DIR}/c64x/vector_check.map -o ${_elf} -lm
+  COMMAND sh -c "'${OMNINAV_TIC6X_PREFIX}/bin/tic6x-elf-objdump' -d '${_elf}' > '${_listing}'"
+  DEPENDS ${_sources} ${CMAKE_CURRENT_SOURCE_DIR}/iss.ld ${CMAKE_CURRENT_SOURCE_DIR}/iss_clock.h
+  COMMENT "tic6x-elf-gcc: vector_check.elf for the ISS" VERBATIM)
+add_custom_target(c64x_vector_check_elf ALL DEPENDS ${_elf})
+set(OMNINAV_C64X_VECTOR_CHECK_ELF ${_elf} PARENT_SCOPE)
+
+if(OMNINAV_BUILD_TESTS)
+  add_test(NAME C64xIss.DecoderAgreesWithObjdumpOnEveryWordOfTheKernelsElf
+           COMMAND c64x_objdump_check ${_listing})
+  add_test(NAME C64xIss.KernelsMachineCodeMatchesNaturalCOnEveryVectorAndRandomCases
+           COMMAND omninav vectors --check ${PROJECT_SOURCE_DIR}/vectors --on iss --random 200 --seed 12)
+endif()
