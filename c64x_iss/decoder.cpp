@@ -290,6 +290,7 @@ class Decoder {
       if (d & 1u) fail("64-bit destination names an odd register");
     }
     in_.dst = f->d == Dst::None ? kNoReg : reg(d, side_);
+    in_.dst_pair = f->d == Dst::Pair || f->d == Dst::Long;
     in_.delay = delay_slots(in_.op);
     return in_;
   }
@@ -369,6 +370,7 @@ class Decoder {
       fail("doubleword load/store names an odd register");
     }
     in_.dst = reg(data, side_);  // the register loaded, or stored for ST*
+    in_.dst_pair = in_.size == 8;
     in_.delay = delay_slots(in_.op);
     return in_;
   }
@@ -439,7 +441,7 @@ class Decoder {
     in_.a_const = true;
     in_.k = in_.op == Op::MVK ? sign_extend(cst, 16) : int32_t(cst);
     in_.dst = reg(field(w_, 23, 5), side_);
-    in_.b = in_.dst;  // MVKH keeps the low half of dst
+    if (in_.op == Op::MVKH) in_.b = in_.dst;  // MVKH keeps the low half of dst
     return in_;
   }
 

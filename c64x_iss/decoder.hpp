@@ -33,6 +33,7 @@ struct Insn {
   bool a_long = false, b_long = false;  // operand is a 40-bit register pair (SPRU732 2.2.1)
   uint8_t a = kNoReg, b = kNoReg;  // assembly-order source operands (register numbers)
   uint8_t dst = kNoReg;            // destination (even register of a pair for 64-bit results)
+  bool dst_pair = false;           // dst names a register pair (dst, dst + 1)
   uint8_t delay = 0;               // delay slots before dst is written (SPRU732 table 4-*)
   uint8_t nop = 0;                 // multicycle NOP count carried by NOP/BNOP/ADDKPC/CALLP
   int32_t k = 0;                   // constant operand / offset / branch displacement / field spec

@@ -1,5 +1,6 @@
 #include "c64x_iss/objdump_check.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <map>
@@ -26,6 +27,39 @@ std::string canonical(const std::string& mnemonic) {
   return it == aliases.end() ? mnemonic : it->second;
 }
 
+// The general registers an operand text names ("a15:a14", "*+b15[3]", "-5", "ilc" ...), sorted.
+std::vector<std::string> registers_in(const std::string& operands) {
+  static const std::regex reg_re(R"(\b([ab][0-9]{1,2})\b)");
+  std::vector<std::string> regs;
+  for (auto it = std::sregex_iterator(operands.begin(), operands.end(), reg_re); it != std::sregex_iterator(); ++it)
+    regs.push_back(lower((*it)[1].str()));
+  std::sort(regs.begin(), regs.end());
+  return regs;
+}
+
+std::string reg_text(uint8_t r) { return (r >= kRegB ? "b" : "a") + std::to_string(r % kRegB); }
+
+// The registers the decoded instruction reads or writes, as binutils would print them.
+std::vector<std::string> registers_of(const Insn& in) {
+  std::vector<std::string> regs;
+  auto add = [&](uint8_t r, bool pair) {
+    if (r == kNoReg) return;
+    regs.push_back(reg_text(r));
+    if (pair) regs.push_back(reg_text(uint8_t(r + 1)));
+  };
+  if (!in.a_const) add(in.a, in.a_long);
+  if (!in.b_const && !(in.op == Op::MVKH || in.op == Op::ADDK)) add(in.b, in.b_long);
+  if (!(in.op == Op::ADDK || in.op == Op::BDEC)) add(in.dst, in.dst_pair);
+  std::sort(regs.begin(), regs.end());
+  return regs;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
 }  // namespace
 
 ObjdumpComparison compare_with_objdump(std::istream& listing) {
@@ -39,11 +73,17 @@ ObjdumpComparison compare_with_objdump(std::istream& listing) {
     const uint32_t address = uint32_t(std::stoul(m[1], nullptr, 16));
     const uint32_t word = uint32_t(std::stoul(m[2], nullptr, 16));
     std::istringstream text(m[3].str());
-    std::string token, mnemonic, unit;
+    std::string token, mnemonic, unit, operands;
     while (text >> token) {
       if (token == "||" || token[0] == '[') continue;
       mnemonic = lower(token);
-      if (text >> token && token[0] == '.') unit = token.substr(0, 3);
+      if (text >> token) {
+        if (token[0] == '.') unit = token.substr(0, 3);
+        else operands = token;
+      }
+      std::string rest;
+      std::getline(text, rest);
+      operands += rest;
       break;
     }
     if (mnemonic.empty() || mnemonic[0] == '.' || mnemonic[0] == '<') continue;  // data, not code
@@ -56,9 +96,13 @@ ObjdumpComparison compare_with_objdump(std::istream& listing) {
       const std::string ours = op_mnemonic(in.op), our_unit = unit_name(in.unit);
       const bool name_ok = expect == "?" || expect == ours;
       const bool unit_ok = unit.empty() || lower(unit) == lower(our_unit);
-      if (!name_ok || !unit_ok)
-        result.errors.push_back(std::string(where) + "objdump '" + mnemonic + " " + unit + "', iss '" + ours + " " +
-                                our_unit + "'");
+      // Register operands: the same registers (order aside), unless binutils printed an alias
+      // whose operands differ from the encoding's (MV, ZERO, ...).
+      const auto theirs = registers_in(operands), mine = registers_of(in);
+      const bool regs_ok = expect == "?" || theirs == mine;
+      if (!name_ok || !unit_ok || !regs_ok)
+        result.errors.push_back(std::string(where) + "objdump '" + mnemonic + " " + unit + " " + joined(theirs) +
+                                "', iss '" + ours + " " + our_unit + " " + joined(mine) + "'");
     } catch (const DecodeError& e) {
       result.errors.push_back(std::string(where) + "objdump '" + mnemonic + " " + unit + "', iss rejects: " + e.what());
     }

@@ -30,8 +30,8 @@ set(_vc ${PROJECT_SOURCE_DIR}/firmware/vector_check)
 set(_sources ${_vc}/vector_check.c ${_vc}/vc_case.c ${_vc}/vc_kernels.c ${_kernel_sources})
 set(_elf ${CMAKE_BINARY_DIR}/c64x/vector_check.elf)
 set(_listing ${CMAKE_BINARY_DIR}/c64x/vector_check.lst)
-# -O3 for the C64x+ (GCC's C6X port; no -fmodulo-sched, so no SPLOOP: docs/c64x_iss.md).
-set(OMNINAV_C64X_CFLAGS -march=c64x+ -O3 -std=gnu99 -I${PROJECT_SOURCE_DIR} CACHE STRING "tic6x-elf-gcc flags of the ISS build")
+# -O3 for the C64x+; -fno-modulo-sched keeps GCC from emitting SPLOOP, which the ISS does not model.
+set(OMNINAV_C64X_CFLAGS -march=c64x+ -O3 -fno-modulo-sched -std=gnu99 -I${PROJECT_SOURCE_DIR} CACHE STRING "tic6x-elf-gcc flags of the ISS build")
 add_custom_command(OUTPUT ${_elf} ${_listing}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/c64x
   COMMAND ${OMNINAV_TIC6X_GCC} ${OMNINAV_C64X_CFLAGS} -include ${CMAKE_CURRENT_SOURCE_DIR}/iss_clock.h
