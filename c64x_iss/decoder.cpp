@@ -383,7 +383,7 @@ class Decoder {
       static const Op adda[8] = {Op::NOP, Op::NOP, Op::NOP, Op::ADDAB, Op::NOP, Op::ADDAH, Op::NOP, Op::ADDAW};
       if (adda[op] == Op::NOP) fail("reserved ADDA long opcode");
       in_.op = adda[op];
-      in_.unit = Unit::D2;
+      in_.unit = side_ ? Unit::D2 : Unit::D1;  // the unit of the destination's side (binutils, SPRU732)
       in_.a = base;
       in_.b_const = true;
       in_.k = int32_t(offset);

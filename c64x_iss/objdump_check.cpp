@@ -98,6 +98,13 @@ ObjdumpComparison compare_with_objdump(std::istream& listing) {
       const bool unit_ok = unit.empty() || lower(unit) == lower(our_unit);
       // Register operands: the same registers (order aside), unless binutils printed an alias
       // whose operands differ from the encoding's (MV, ZERO, ...).
+      // A PC-relative target is printed as a hex address ("a38"): not a register.
+      const bool pc_relative = in.op == Op::B || in.op == Op::BNOP || in.op == Op::CALLP || in.op == Op::ADDKPC ||
+                               in.op == Op::BDEC || in.op == Op::BPOS;
+      if (pc_relative) operands = operands.substr(std::min(operands.size(), operands.find(',') + 1));
+      if (pc_relative && operands.find(',') == std::string::npos && in.op != Op::ADDKPC && in.op != Op::CALLP &&
+          in.op != Op::BDEC && in.op != Op::BPOS)
+        operands.clear();  // B / BNOP: the target (and a NOP count) only
       const auto theirs = registers_in(operands), mine = registers_of(in);
       const bool regs_ok = expect == "?" || theirs == mine;
       if (!name_ok || !unit_ok || !regs_ok)
