@@ -8,6 +8,9 @@ omninav_warnings(omninav_c64x_iss)
 add_subdirectory(target)
 if(OMNINAV_C64X_VECTOR_CHECK_ELF)
   target_compile_definitions(omninav_c64x_iss PRIVATE OMNINAV_C64X_VECTOR_CHECK_ELF="${OMNINAV_C64X_VECTOR_CHECK_ELF}")
+  # tests/CMakeLists.txt adds the toolchain-dependent tests (after enable_testing()).
+  set(OMNINAV_C64X_VECTOR_CHECK_ELF ${OMNINAV_C64X_VECTOR_CHECK_ELF} PARENT_SCOPE)
+  set(OMNINAV_C64X_VECTOR_CHECK_LISTING ${OMNINAV_C64X_VECTOR_CHECK_LISTING} PARENT_SCOPE)
 endif()
 
 add_executable(c64x_run tools/c64x_run.cpp)

@@ -11,8 +11,13 @@ namespace {
 constexpr uint8_t kOpen = 0xf0, kClose = 0xf1, kRead = 0xf2, kWrite = 0xf3, kLseek = 0xf4;
 constexpr uint32_t kMaxTransfer = 4096;  // newlib's BUFSIZ caps every read/write of the target
 
-int16_t s16(const uint8_t* p) { return int16_t(p[0] | p[1] << 8); }
-int32_t s32(const uint8_t* p) { return int32_t(uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24); }
+// The buffer's length words are in the target's (little-endian) order. The 16/32-bit parameters
+// are big endian as newlib 3.3's libgloss/tic6x sends them: its SWAPSHORT/SWAPINT are compiled in
+// by `#ifdef _BIG_ENDIAN`, which newlib always defines (to 4321, as a byte-order value), so a
+// little-endian C64x+ swaps every parameter. The host follows the library that is linked.
+int32_t le32(const uint8_t* p) { return int32_t(uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24); }
+int16_t s16(const uint8_t* p) { return int16_t(p[0] << 8 | p[1]); }
+int32_t s32(const uint8_t* p) { return int32_t(uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3])); }
 }  // namespace
 
 CioHost::CioHost(std::string root, std::ostream& out) : root_(std::move(root)), out_(out) {}
@@ -24,7 +29,7 @@ CioHost::~CioHost() {
 void CioHost::serve(Memory& memory, uint32_t buffer) {
   uint8_t head[13];
   memory.read_bytes(buffer, head, sizeof head);
-  const uint32_t length = uint32_t(s32(head));
+  const uint32_t length = uint32_t(le32(head));
   const uint8_t command = head[4];
   const uint8_t* params = head + 5;
   std::vector<uint8_t> data(std::min(length, kMaxTransfer + 256));
@@ -32,8 +37,8 @@ void CioHost::serve(Memory& memory, uint32_t buffer) {
 
   uint8_t reply[12] = {};
   std::vector<uint8_t> reply_data;
-  auto put16 = [&](int16_t v) { reply[4] = uint8_t(v); reply[5] = uint8_t(uint16_t(v) >> 8); };
-  auto put32 = [&](int32_t v) { for (int i = 0; i < 4; ++i) reply[4 + i] = uint8_t(uint32_t(v) >> (8 * i)); };
+  auto put16 = [&](int16_t v) { reply[4] = uint8_t(uint16_t(v) >> 8); reply[5] = uint8_t(v); };
+  auto put32 = [&](int32_t v) { for (int i = 0; i < 4; ++i) reply[4 + i] = uint8_t(uint32_t(v) >> (24 - 8 * i)); };
 
   switch (command) {
     case kOpen: {

@@ -1,5 +1,6 @@
 #include "c64x_iss/cpu.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "c64x_iss/packed_math.hpp"
@@ -389,11 +390,66 @@ void Cpu::step() {
   }
   last_ = next;
   const ExecutePacket& p = *next;
-  if (p.loop_control) throw ExecutionError("c64x: SPLOOP at " + hex32(p.address) + " is not supported yet");
+  if (p.loop_control) {
+    run_loop_buffer(p);
+    return;
+  }
   issue_packet(p, 0);
   pc_ = p.next;
   for (unsigned c = 0; c < p.cycles; ++c)
     if (end_cycle()) return;
+}
+
+// The loop buffer as GCC and newlib use it: SPLOOP ii (ILC iterations, ILC written at least four
+// cycles before) or SPLOOPD ii (ILC written with it; ILC + 4 iterations, as libgcc's
+// __c6xabi_strasgi_64plus counts), a body of straight-line packets ending with SPKERNEL. Iteration
+// i issues body cycle c at loop cycle i * ii + c; the loop takes (N - 1) * ii + body cycles, then
+// execution goes on after the SPKERNEL packet. Not modelled: SPLOOPW, SPMASK, SPKERNELR, the
+// early start of post-loop code that SPKERNEL's fstg/fcyc allow (so a loop may count a cycle or
+// two more than the hardware), interrupts inside the loop.
+void Cpu::run_loop_buffer(const ExecutePacket& sploop) {
+  const Insn* head = nullptr;
+  for (unsigned i = 0; i < sploop.count; ++i)
+    if (sploop.insns[i].op == Op::SPLOOP || sploop.insns[i].op == Op::SPLOOPD) head = &sploop.insns[i];
+  if (!head) throw ExecutionError("c64x: loop-buffer instruction at " + hex32(sploop.address) +
+                                  " outside a SPLOOP/SPLOOPD body is not modelled");
+  const unsigned ii = unsigned(head->k);
+  const bool delayed = head->op == Op::SPLOOPD;
+  issue_packet(sploop, 0);  // instructions in parallel with SPLOOP execute once
+  for (unsigned c = 0; c < sploop.cycles; ++c) end_cycle();
+  // The body: packets up to and including the one holding SPKERNEL, each at its cycle offset.
+  std::vector<std::pair<uint32_t, const ExecutePacket*>> body;
+  uint32_t length = 0, at = sploop.next;
+  for (bool done = false; !done;) {
+    const ExecutePacket& p = packet_at(at);
+    for (unsigned i = 0; i < p.count; ++i) {
+      const Op op = p.insns[i].op;
+      if (op == Op::SPKERNEL) done = true;
+      else if (op == Op::SPLOOP || op == Op::SPLOOPD || op == Op::SPLOOPW || op == Op::SPMASK || op == Op::SPMASKR ||
+               op == Op::SPKERNELR || op == Op::B || op == Op::BREG || op == Op::BNOP || op == Op::BNOPREG ||
+               op == Op::CALLP)
+        throw ExecutionError("c64x: SPLOOP body at " + hex32(p.address) + " holds " + op_mnemonic(op) +
+                             " (not modelled)");
+    }
+    body.emplace_back(length, &p);
+    length += p.cycles;
+    at = p.next;
+    if (body.size() > 64) throw ExecutionError("c64x: SPLOOP at " + hex32(sploop.address) + " has no SPKERNEL");
+  }
+  std::vector<const ExecutePacket*> at_cycle(length, nullptr);
+  for (const auto& [offset, p] : body) at_cycle[offset] = p;
+  const uint64_t iterations = uint64_t(ctrl_[kIlc]) + (delayed ? 4u : 0u);
+  const uint64_t total = iterations ? (iterations - 1) * ii + length : 0;
+  for (uint64_t s = 0; s < total; ++s) {
+    const uint64_t first = s >= length ? (s - length) / ii + 1 : 0;
+    const uint64_t last = std::min<uint64_t>(iterations - 1, s / ii);
+    for (uint64_t i = first; i <= last; ++i)
+      if (const ExecutePacket* p = at_cycle[s - i * ii]) issue_packet(*p, 0);
+    if (end_cycle()) throw ExecutionError("c64x: a branch landed inside the SPLOOP at " + hex32(sploop.address));
+  }
+  ctrl_[kIlc] = 0;
+  pc_ = at;
+  last_ = nullptr;
 }
 
 StopReason Cpu::run(uint32_t stop_address, uint64_t max_cycles) {

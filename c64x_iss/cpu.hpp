@@ -91,21 +91,9 @@ class Cpu {
   uint64_t read_long(uint8_t r, bool is_signed) const;
   ExecutePacket decode_packet(uint32_t address);
 
-  // SPLOOP buffer (SPRU732 chapter 7).
-  struct LoopBuffer {
-    bool recording = false;     // first iteration being fetched and copied into the buffer
-    bool draining = false;      // SPKERNEL passed: no more fetch, the buffer finishes the loop
-    Op kind = Op::SPLOOP;
-    unsigned ii = 1;
-    uint32_t body_cycles = 0;   // cycles recorded so far (= iteration length once done)
-    uint32_t started = 0;       // iterations started
-    uint32_t total = 0;         // iterations to run
-    uint64_t start_cycle = 0;
-    uint32_t exit_address = 0;  // the packet after the SPKERNEL packet
-    std::vector<std::pair<uint32_t, const ExecutePacket*>> body;  // (body cycle, packet)
-  };
-  bool loop_cycle();  // issues the buffered instructions of this cycle; true while the loop runs
-  void sploop_begin(const Insn& in);
+  // SPLOOP buffer (SPRU732 chapter 7): the loop body (the packets after SPLOOP up to the one
+  // with SPKERNEL) issued for each iteration, a new iteration every ii cycles.
+  void run_loop_buffer(const ExecutePacket& sploop);
 
   Memory& memory_;
   std::array<uint32_t, 64> regs_{};
@@ -115,7 +103,6 @@ class Cpu {
   uint64_t instructions_ = 0;
   bool idle_ = false;
   std::array<Slot, 8> slots_{};
-  LoopBuffer loop_;
   std::unordered_map<uint32_t, std::unique_ptr<ExecutePacket>> packets_;
   const ExecutePacket* last_ = nullptr;  // the packet step() executed last
   // Direct-mapped cache of decoded packets by address, in front of packets_ (branch targets).

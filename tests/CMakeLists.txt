@@ -24,6 +24,14 @@ endfunction()
 omninav_test_suite(dsp_kernels omninav_kernels omninav_kernels_census GTest::gtest_main)
 omninav_test_suite(algo omninav_algo GTest::gtest_main)
 omninav_test_suite(c64x_iss omninav_c64x_iss GTest::gtest_main)
+# With the tic6x-elf toolchain (c64x_iss/target/CMakeLists.txt): the decoder against objdump on
+# every instruction of the kernels' C64x+ ELF, and the kernels' machine code on the ISS.
+if(OMNINAV_C64X_VECTOR_CHECK_ELF)
+  add_test(NAME C64xIss.DecoderAgreesWithObjdumpOnEveryWordOfTheKernelsElf
+           COMMAND c64x_objdump_check ${OMNINAV_C64X_VECTOR_CHECK_LISTING})
+  add_test(NAME C64xIss.KernelsMachineCodeMatchesNaturalCOnEveryVectorAndRandomCases
+           COMMAND omninav vectors --check ${PROJECT_SOURCE_DIR}/vectors --on iss --random 200 --seed 12)
+endif()
 omninav_test_suite(host_ref omninav_host GTest::gtest_main)
 if(OMNINAV_BUILD_SYSTEMC AND TARGET omninav_sc)
   # SystemC's library calls sc_main: the suite defines it (tests/systemc_model/sc_main.cpp).

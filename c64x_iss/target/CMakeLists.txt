@@ -30,21 +30,19 @@ set(_vc ${PROJECT_SOURCE_DIR}/firmware/vector_check)
 set(_sources ${_vc}/vector_check.c ${_vc}/vc_case.c ${_vc}/vc_kernels.c ${_kernel_sources})
 set(_elf ${CMAKE_BINARY_DIR}/c64x/vector_check.elf)
 set(_listing ${CMAKE_BINARY_DIR}/c64x/vector_check.lst)
-# -O3 for the C64x+; -fno-modulo-sched keeps GCC from emitting SPLOOP, which the ISS does not model.
+# -O3 for the C64x+ (-fno-modulo-sched: the kernels' own loops stay out of the loop buffer; newlib
+# and libgcc bring their SPLOOPs anyway). libgloss's crt0.o is named (GCC's tic6x-elf spec does not
+# link it) and libsim.a is libgloss (the CIO system calls).
 set(OMNINAV_C64X_CFLAGS -march=c64x+ -O3 -fno-modulo-sched -std=gnu99 -I${PROJECT_SOURCE_DIR} CACHE STRING "tic6x-elf-gcc flags of the ISS build")
 add_custom_command(OUTPUT ${_elf} ${_listing}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/c64x
   COMMAND ${OMNINAV_TIC6X_GCC} ${OMNINAV_C64X_CFLAGS} -include ${CMAKE_CURRENT_SOURCE_DIR}/iss_clock.h
-          ${_sources} -T ${CMAKE_CURRENT_SOURCE_DIR}/iss.ld -Wl,--no-warn-rwx-segments -Wl,-Map=${CMAKE_BINARY_DIR}/c64x/vector_check.map -o ${_elf} -lm
+          ${_sources} ${OMNINAV_TIC6X_PREFIX}/tic6x-elf/lib/crt0.o -T ${CMAKE_CURRENT_SOURCE_DIR}/iss.ld
+          -Wl,--no-warn-rwx-segments -Wl,-Map=${CMAKE_BINARY_DIR}/c64x/vector_check.map -o ${_elf}
+          -lm -Wl,--start-group -lc -lsim -Wl,--end-group
   COMMAND sh -c "'${OMNINAV_TIC6X_PREFIX}/bin/tic6x-elf-objdump' -d '${_elf}' > '${_listing}'"
   DEPENDS ${_sources} ${CMAKE_CURRENT_SOURCE_DIR}/iss.ld ${CMAKE_CURRENT_SOURCE_DIR}/iss_clock.h
   COMMENT "tic6x-elf-gcc: vector_check.elf for the ISS" VERBATIM)
 add_custom_target(c64x_vector_check_elf ALL DEPENDS ${_elf})
 set(OMNINAV_C64X_VECTOR_CHECK_ELF ${_elf} PARENT_SCOPE)
-
-if(OMNINAV_BUILD_TESTS)
-  add_test(NAME C64xIss.DecoderAgreesWithObjdumpOnEveryWordOfTheKernelsElf
-           COMMAND c64x_objdump_check ${_listing})
-  add_test(NAME C64xIss.KernelsMachineCodeMatchesNaturalCOnEveryVectorAndRandomCases
-           COMMAND omninav vectors --check ${PROJECT_SOURCE_DIR}/vectors --on iss --random 200 --seed 12)
-endif()
+set(OMNINAV_C64X_VECTOR_CHECK_LISTING ${_listing} PARENT_SCOPE)
