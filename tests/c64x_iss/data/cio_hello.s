@@ -18,13 +18,14 @@ main:
 	stw .d1t1 a5, *a6              ; length (word at 0)
 	mvk .s1 0xf3, a5
 	stb .d1t1 a5, *+a6[4]          ; command: write
-	mvk .s1 1, a5
-	stb .d1t1 a5, *+a6[5]          ; fd = 1 (low byte)
+	; parameters big endian, as newlib 3.3's libgloss/tic6x sends them (c64x_iss/cio_host.cpp)
 	zero .l1 a7
-	stb .d1t1 a7, *+a6[6]          ; fd high byte
+	stb .d1t1 a7, *+a6[5]          ; fd high byte
+	mvk .s1 1, a5
+	stb .d1t1 a5, *+a6[6]          ; fd = 1 (low byte)
+	stb .d1t1 a7, *+a6[7]          ; length high byte
 	mvk .s1 14, a5
-	stb .d1t1 a5, *+a6[7]          ; length low byte
-	stb .d1t1 a7, *+a6[8]          ; length high byte
+	stb .d1t1 a5, *+a6[8]          ; length low byte
 	addaw .d1 a6, 3, a8            ; data at byte 13: write "hello, argc=N\n" byte by byte
 	add .l1 1, a8, a8
 	mvkl .s2 message, b4
