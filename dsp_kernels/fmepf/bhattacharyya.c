@@ -24,8 +24,9 @@ int32_t bhattacharyya_q15(const uint16_t *restrict hist, const int16_t *restrict
     const unsigned roots10 = _pack2((unsigned)root[masked10 >> 16], (unsigned)root[masked10 & 0xFFFFu]);
     const unsigned roots32 = _pack2((unsigned)root[masked32 >> 16], (unsigned)root[masked32 & 0xFFFFu]);
     over |= (c10 | c32) & 0xF000F000u;
-    sum += _dotp2((int)roots10, (int)_amem4_const(model_q15 + b));
-    sum += _dotp2((int)roots32, (int)_amem4_const(model_q15 + b + 2));
+    /* modulo 2^32 like the natural C form (bhattacharyya_cn.c): ADD wraps on the C64x+ */
+    sum = (int32_t)((uint32_t)sum + (uint32_t)_dotp2((int)roots10, (int)_amem4_const(model_q15 + b)));
+    sum = (int32_t)((uint32_t)sum + (uint32_t)_dotp2((int)roots32, (int)_amem4_const(model_q15 + b + 2)));
   }
   if (over) return -1;
   if (acc) *acc = sum;
