@@ -2,17 +2,18 @@
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
-/* Four bins per iteration: one _amem8_const of counts, masks (AND) and the two halves of each
- * word (SHRU, EXTU) as table indices, four LDH of square roots, two _pack2, the overflow flags
- * (OR, AND, OR), two _amem4_const model pairs, two _dotp2 and two ADD into the sum. */
+/* Four bins per iteration: one _amem8_const of counts and one non-aligned _mem8_const of model
+ * weights (LDNDW), four _extu (each count's masked table index), four LDH of square roots, two
+ * _pack2, two OR into the overflow flags, two _dotp2 and two ADD into the sum. Six loads on two
+ * .D units: 3 cycles, the bound. */
 static const c64x_op bhat_ops[] = {
-    {"_amem8_const", C64X_UNITS_D, 1}, {"_loll", C64X_UNITS_NONE, 1}, {"_hill", C64X_UNITS_NONE, 1},
-    {"AND", C64X_UNITS_LSD, 3},        {"SHRU", C64X_UNITS_S, 2},      {"EXTU", C64X_UNITS_S, 2},
-    {"LDH", C64X_UNITS_D, 4},          {"_pack2", C64X_UNITS_LS, 2},   {"OR", C64X_UNITS_LSD, 2},
-    {"_amem4_const", C64X_UNITS_D, 2}, {"_dotp2", C64X_UNITS_M, 2},    {"ADD", C64X_UNITS_LSD, 2},
+    {"_amem8_const", C64X_UNITS_D, 1}, {"_mem8_const", C64X_UNITS_D, 1}, {"_loll", C64X_UNITS_NONE, 2},
+    {"_hill", C64X_UNITS_NONE, 2},     {"_extu", C64X_UNITS_S, 4},       {"LDH", C64X_UNITS_D, 4},
+    {"_pack2", C64X_UNITS_LS, 2},      {"OR", C64X_UNITS_LSD, 2},        {"_dotp2", C64X_UNITS_M, 2},
+    {"ADD", C64X_UNITS_LSD, 2},
 };
 static const char *const bhat_recurrence[] = {"ADD", "ADD"};
-static const char *const bhat_path[] = {"_amem8_const", "AND", "SHRU", "LDH", "_pack2", "_dotp2", "ADD"};
+static const char *const bhat_path[] = {"_amem8_const", "_extu", "LDH", "_pack2", "_dotp2", "ADD"};
 static const c64x_loop_table bhat_loop = {
     "bhattacharyya: 4 bins", bhat_ops, COUNT(bhat_ops), 0,
     bhat_recurrence, COUNT(bhat_recurrence), 1, bhat_path, COUNT(bhat_path), 1};

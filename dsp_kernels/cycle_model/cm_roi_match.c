@@ -157,11 +157,12 @@ static void sparse_plan(int roi_x0, unsigned roi_w, unsigned roi_h, unsigned win
   const unsigned long nx = roi_w - win_w + 1u, ny = roi_h - win_h + 1u;
   const unsigned long pairs = roi_pairs(roi_x0, roi_w);
   const unsigned g = (model_bins + 3u) / 4u;
-  /* Once per call: the argument check, the setup call, the dispatch on G, rsqrt_q30 of the area. */
+  /* Once per call: the argument check, the setup call, the dispatch on G, rsqrt_q30 of the area
+   * (inline since it became division-free; the second call overhead is the setup's). */
   c64x_plan_init(plan, "roi_match",
                  "setup(B) + rsqrt_q30 + win_h*P*ii_in + (ny-1)*P*ii_move + ny*(win_w*ii_start + first)"
                  " + ny*(nx-1)*ii_pos (P pairs, per G = ceil(K/4) slot groups)",
-                 2u * C64X_CALL_OVERHEAD_CYCLES + CM_RSQRT_Q30_CYCLES + 12u);
+                 C64X_CALL_OVERHEAD_CYCLES + CM_RSQRT_Q30_CYCLES + 12u);
   c64x_plan_add(plan, &slot_loop, nbins, 1);
   c64x_plan_add(plan, &clear_weight_loop, ROI_MATCH_MAX_MODEL_BINS + 1u, 1);
   c64x_plan_add(plan, &copy_weight_loop, ROI_MATCH_MAX_MODEL_BINS, 1);

@@ -76,11 +76,11 @@ void cm_roi_match_dense_plan(int roi_x0, unsigned roi_w, unsigned roi_h, unsigne
   const unsigned long bins = 256ul >> bin_shift, nbins = bins * bins;
   const unsigned long nx = roi_w - win_w + 1u, ny = roi_h - win_h + 1u;
   c64x_kernel_plan first_window, coefficient;
-  /* Once per call: fmepf_rsqrt_q30 of the window area (a call), shared by every position. */
+  /* Once per call: fmepf_rsqrt_q30 of the window area (inline), shared by every position. */
   c64x_plan_init(plan, "roi_match (dense)",
                  "rsqrt_q30 + hist + (ny-1)*row step + ny*(copy + bhattacharyya acc) + ny*(nx-1)*column step"
                  " + nx*ny*record",
-                 C64X_CALL_OVERHEAD_CYCLES + CM_RSQRT_Q30_CYCLES);
+                 CM_RSQRT_Q30_CYCLES);
   cm_hist_uv_uyvy_plan(roi_x0, win_w, win_h, bin_shift, &first_window);
   c64x_plan_append(plan, &first_window, 1);
   c64x_plan_add(plan, &row_loop, win_w, ny - 1u);

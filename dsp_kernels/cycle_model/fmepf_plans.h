@@ -17,12 +17,18 @@
 extern "C" {
 #endif
 
-/* Once-per-call scalar helpers (fmepf_scalar.c), plain C with 64-bit arithmetic. ASSUMPTION: TI's
- * run-time 64-bit division (no divider on the C64x+) ~150 cycles; isqrt_u64 of 2^60 / n walks
- * 32 bit pairs at ~7 cycles each (a dependent 64-bit compare / subtract / shift chain). */
-#define CM_DIVULL_CYCLES 150u
-#define CM_RSQRT_Q30_CYCLES (CM_DIVULL_CYCLES + 32u * 7u)    /* fmepf_rsqrt_q30 */
-#define CM_RHO_Q15_CYCLES (CM_RSQRT_Q30_CYCLES + 10u)         /* fmepf_rho_q15: rsqrt + scale */
+/* Once-per-call scalar helpers (fmepf_scalar.h / .c), plain C with 64-bit arithmetic.
+ * fmepf_rsqrt_q30, division-free and inline: its dependent chain read off fmepf_scalar.h - the
+ * normalization, 4 steps of CMPLTU + predicated SHL/ADD (8); the seed's index SHRU and the two
+ * table loads in parallel (1 + 5); MPY32U b m and SUB (5); the scale SHRU (1): r0 at 20. The
+ * residual step: MPY32U r0 n, the low 64 bits of that times r0 (MPY32U and MPY32 in parallel,
+ * ADD: 5), 64-bit SUB from 2^60 (2), e / 2^17 to 32 bits (SHRU, SHL, OR: 2), MPY32 by r0 (4),
+ * the shift by 44 (1), ADD (1): 19. The candidate test: ADD, MPY32U by n, times r1 + 1 (5),
+ * a 64-bit compare with 2^60 (2), ADD (1): 13. 52 cycles. */
+#define CM_RSQRT_Q30_CYCLES 52u
+/* fmepf_rho_q15 (inline): the rsqrt, then MPY32U acc r, ADDU of the rounding bit, the shift by
+ * 39 and the clamp (CMPGTU + predicated MVK): 10. */
+#define CM_RHO_Q15_CYCLES (CM_RSQRT_Q30_CYCLES + 10u)
 /* fmepf_recip_q63, division-free: its dependent chain read off fmepf_scalar.c - first guess
  * MPY32U + SUB (5); the first Newton step MPY32U, 64-bit negate (2), MPY32U, 64-bit shift to 32
  * (SHRU/SHL/OR, 2) (12); two more steps MPY32U, 64-bit SUB (2), shift (2), MPY32U, shift (2),

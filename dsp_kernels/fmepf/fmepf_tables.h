@@ -8,7 +8,11 @@
  *   exp(-(rho_max - rho) / (2 sigma^2)) by linear interpolation, independent of sigma.
  * fmepf_gauss_icdf_q12[k]: the standard normal inverse CDF at the midpoint (k + 0.5) / 1024, in
  *   Q3.12 (int16), round to nearest: indexed by the top 10 bits of a uniform 32-bit draw it turns
- *   the draw into a Gaussian sample quantized to 1024 equiprobable levels (propagation noise). */
+ *   the draw into a Gaussian sample quantized to 1024 equiprobable levels (propagation noise).
+ * fmepf_rsqrt_newton_q30[2i], [2i + 1]: a_i = 1.5 y0, b_i = y0^3 / 2 in UQ2.30 for the 192
+ *   intervals x in [t / 256, (t + 1) / 256), t = 64 + i, of x in [1/4, 1): y0 = 2 / (sqrt(x_lo) +
+ *   sqrt(x_hi)) ~ 1 / sqrt(x), relative error <= 2^-8 over its interval. One Newton step of the
+ *   reciprocal square root from y0 is then a - b x, one multiply (fmepf_rsqrt_q30); 1.5 KB. */
 #ifndef OMNINAV_FMEPF_TABLES_H
 #define OMNINAV_FMEPF_TABLES_H
 
@@ -25,10 +29,12 @@ extern "C" {
 #define FMEPF_GAUSS_LUT_BITS 10
 #define FMEPF_GAUSS_LUT_SIZE (1 << FMEPF_GAUSS_LUT_BITS)
 #define FMEPF_GAUSS_FRAC_BITS 12
+#define FMEPF_RSQRT_SEED_SIZE 192
 
 extern const int16_t fmepf_sqrt_count_q9[FMEPF_SQRT_LUT_SIZE];
 extern const uint16_t fmepf_exp_neg_q15[FMEPF_EXP_LUT_SIZE];
 extern const int16_t fmepf_gauss_icdf_q12[FMEPF_GAUSS_LUT_SIZE];
+extern const uint32_t fmepf_rsqrt_newton_q30[2 * FMEPF_RSQRT_SEED_SIZE];
 
 #ifdef __cplusplus
 }

@@ -4,6 +4,9 @@
   fmepf_sqrt_count_q9[c]  = round(sqrt(c) * 2^9), c = 0..4095    (UQ6.9 in int16, max 32764)
   fmepf_exp_neg_q15[i]    = round(exp(-i / 64) * 32767), i = 0..1024 (exp(-t) for t in [0, 16])
   fmepf_gauss_icdf_q12[k] = round(Phi^-1((k + 0.5) / 1024) * 2^12) (Q3.12 in int16, |x| <= 13505)
+  fmepf_rsqrt_newton_q30[2i], [2i + 1] = a_i, b_i for the interval x in [t / 256, (t + 1) / 256),
+      t = 64 + i, i = 0..191: y0 = 32 (sqrt(t + 1) - sqrt(t)) = 2 / (sqrt(x_lo) + sqrt(x_hi)) in Q30
+      (floor(2^35 sqrt(t + 1)) - floor(2^35 sqrt(t))), a = floor(3 y0 / 2), b = floor(y0^3 / 2) in Q30
 
 Integer-exact where possible: sqrt uses math.isqrt on c * 2^20 with round-half-up."""
 import math
@@ -25,6 +28,12 @@ def rows(values, per_line=16):
 sqrt_table = [rounded_sqrt_q9(c) for c in range(4096)]
 exp_table = [int(math.floor(math.exp(-i / 64.0) * 32767 + 0.5)) for i in range(1025)]
 gauss = NormalDist()
+def rsqrt_newton(t):
+    y0 = math.isqrt((t + 1) << 70) - math.isqrt(t << 70)  # Q30
+    return [(3 * y0) >> 1, (y0 ** 3) >> 61]               # 1.5 y0 and y0^3 / 2, both Q30
+
+
+rsqrt_table = [v for t in range(64, 256) for v in rsqrt_newton(t)]
 gauss_table = [int(math.floor(gauss.inv_cdf((k + 0.5) / 1024) * 4096 + 0.5)) for k in range(1024)]
 
 with open("fmepf_tables.c", "w") as f:
@@ -33,4 +42,6 @@ with open("fmepf_tables.c", "w") as f:
     f.write('#include "dsp_kernels/fmepf/fmepf_tables.h"\n\n')
     f.write("const int16_t fmepf_sqrt_count_q9[FMEPF_SQRT_LUT_SIZE] = {\n%s\n};\n\n" % rows(sqrt_table))
     f.write("const uint16_t fmepf_exp_neg_q15[FMEPF_EXP_LUT_SIZE] = {\n%s\n};\n\n" % rows(exp_table))
-    f.write("const int16_t fmepf_gauss_icdf_q12[FMEPF_GAUSS_LUT_SIZE] = {\n%s\n};\n" % rows(gauss_table))
+    f.write("const int16_t fmepf_gauss_icdf_q12[FMEPF_GAUSS_LUT_SIZE] = {\n%s\n};\n\n" % rows(gauss_table))
+    f.write("const uint32_t fmepf_rsqrt_newton_q30[2 * FMEPF_RSQRT_SEED_SIZE] = {\n%s\n};\n"
+            % rows(["%du" % v for v in rsqrt_table], 6))

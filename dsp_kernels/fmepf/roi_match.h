@@ -12,8 +12,8 @@
  *
  * Normalisation once per call: rho_q15 of a position is round(acc * R / 2^39), clamped to
  * [0, 32767], with R = floor(2^30 / sqrt(win_w * win_h)) in UQ2.30 (fmepf_scalar.h). R depends on
- * the window area only, so both forms compute it once per call (fmepf_rsqrt_q30: one 64-bit
- * division and a 32-step integer square root) and each position does the multiply, the rounding
+ * the window area only, so both forms compute it once per call (fmepf_rsqrt_q30: a table seed
+ * and two Newton steps, division-free) and each position does the multiply, the rounding
  * add, the shift and the clamp (fmepf_rho_q15_scaled). This is the very arithmetic of
  * fmepf_rho_q15(acc, area), so the score map and best->rho_q15 are bit-identical to computing it
  * per position (the committed vectors/ check this).

@@ -68,7 +68,9 @@ TEST(C6xCensus, BhattacharyyaCountsFourBinsPerIteration) {
   const int32_t rho = bhattacharyya_q15_census(hist.data(), model.data(), nbins, 2016, nullptr);
   EXPECT_EQ(rho, bhattacharyya_q15(hist.data(), model.data(), nbins, 2016, nullptr));
   EXPECT_EQ(c6x_census_get(C6X_OP_AMEM8_CONST), 16u);
-  EXPECT_EQ(c6x_census_get(C6X_OP_AMEM4_CONST), 32u);
+  EXPECT_EQ(c6x_census_get(C6X_OP_MEM8_CONST), 16u);  // the model, 4 weights per non-aligned load
+  EXPECT_EQ(c6x_census_get(C6X_OP_AMEM4_CONST), 0u);
+  EXPECT_EQ(c6x_census_get(C6X_OP_EXTU), 64u);  // one masked table index per bin
   EXPECT_EQ(c6x_census_get(C6X_OP_DOTP2), 32u);
   EXPECT_EQ(c6x_census_get(C6X_OP_PACK2), 32u);
   c6x_census_reset();

@@ -9,9 +9,33 @@
 
 namespace {
 
+__extension__ typedef unsigned __int128 u128;  // GCC and clang; the generator's big integers
+
 TEST(FmepfTables, SquareRootOfCountsInUq6_9) {
   for (int c = 0; c < FMEPF_SQRT_LUT_SIZE; ++c)
     ASSERT_EQ(fmepf_sqrt_count_q9[c], static_cast<int16_t>(std::floor(std::sqrt(c) * 512.0 + 0.5))) << c;
+}
+
+// floor(sqrt(x)) of a 128-bit x below 2^80, by bisection (the generator's math.isqrt).
+uint64_t isqrt_u128(u128 x) {
+  uint64_t lo = 0, hi = uint64_t{1} << 40;
+  while (hi - lo > 1) {
+    const uint64_t mid = lo + (hi - lo) / 2;
+    (static_cast<u128>(mid) * mid <= x ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+TEST(FmepfTables, ReciprocalSquareRootNewtonSeedsInQ30) {
+  for (int i = 0; i < FMEPF_RSQRT_SEED_SIZE; ++i) {
+    const u128 t = static_cast<unsigned>(64 + i);
+    const u128 y0 = isqrt_u128((t + 1) << 70) - isqrt_u128(t << 70);  // 2 / (sqrt x_lo + sqrt x_hi)
+    ASSERT_EQ(fmepf_rsqrt_newton_q30[2 * i], static_cast<uint32_t>((3 * y0) >> 1)) << i;
+    ASSERT_EQ(fmepf_rsqrt_newton_q30[2 * i + 1], static_cast<uint32_t>((y0 * y0 * y0) >> 61)) << i;
+    // the seed within 2^-8 of 1 / sqrt(x) over its interval [t / 256, (t + 1) / 256)
+    for (const double x : {static_cast<double>(t) / 256.0, static_cast<double>(t + 1) / 256.0})
+      ASSERT_LT(std::fabs(static_cast<double>(y0) / 1073741824.0 * std::sqrt(x) - 1.0), 1.0 / 256.0) << i;
+  }
 }
 
 TEST(FmepfTables, NegativeExponentialInQ15) {
@@ -51,6 +75,33 @@ TEST(FmepfScalar, ReciprocalSquareRootAndReciprocalAreFloors) {
   // acc for rho = 1 at n = 4: sqrt(4) * 2^24 -> 32768, clamped to 32767
   EXPECT_EQ(fmepf_rho_q15(2 << 24, 4), 32767);
   EXPECT_EQ(fmepf_rho_q15(1 << 24, 4), 16384);
+}
+
+// fmepf_rsqrt_q30 is division-free (a seed, two Newton steps, one candidate test): it must be the
+// floor of its definition, r^2 n <= 2^60 < (r + 1)^2 n (in 128 bits), for every n below 2^20, for
+// n = 2^20 + k * 65521 (a prime stride) up to 2^32, and next to every power of two and every
+// seed interval's edge (m = t * 2^24 shifted down by an even amount). One exhaustive run over
+// all n in [1, 2^32) passed (fmepf_scalar.h).
+TEST(FmepfScalar, DivisionFreeReciprocalSquareRootIsTheFloor) {
+  const auto expect_floor = [](uint64_t n) {
+    const u128 r = fmepf_rsqrt_q30(static_cast<uint32_t>(n)), two60 = static_cast<u128>(1) << 60;
+    ASSERT_LE(r * r * n, two60) << n;
+    ASSERT_GT((r + 1) * (r + 1) * n, two60) << n;
+  };
+  for (uint64_t n = 1; n < (uint64_t{1} << 20); ++n) expect_floor(n);
+  for (uint64_t n = uint64_t{1} << 20; n < (uint64_t{1} << 32); n += 65521) expect_floor(n);
+  for (int b = 0; b < 32; ++b)
+    for (int64_t d = -2; d <= 2; ++d) {
+      const int64_t n = (int64_t{1} << b) + d;
+      if (n >= 1 && n < (int64_t{1} << 32)) expect_floor(static_cast<uint64_t>(n));
+    }
+  for (uint64_t t = 64; t <= 256; ++t)
+    for (int shift = 0; shift <= 30; shift += 2)
+      for (int64_t d = -1; d <= 1; ++d) {
+        const int64_t n = static_cast<int64_t>((t << 24) >> shift) + d;
+        if (n >= 1 && n < (int64_t{1} << 32)) expect_floor(static_cast<uint64_t>(n));
+      }
+  EXPECT_EQ(fmepf_rsqrt_q30(0xFFFFFFFFu), 16384u);
 }
 
 // fmepf_recip_q63 is division-free (Newton steps and one correction): it must equal the 64-bit
