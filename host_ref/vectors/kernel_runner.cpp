@@ -171,12 +171,10 @@ std::vector<VectorArray> run_float(const VectorCase& c) {
     for (int k = 0; k < 4; ++k)
       for (int32_t v : c.array(names[k]).as<int32_t>()) s[k].push_back(static_cast<float>(v / 65536.0));
     uint32_t state = c.array("rng_state").as<uint32_t>()[0];
-    if (state == 0) state = PROPAGATE_CV_ZERO_STATE_REPLACEMENT;
-    std::vector<float> g(4 * static_cast<size_t>(n));
-    for (float& v : g) {
-      state = propagate_cv_xorshift32(state);
-      v = static_cast<float>(inverse_normal_cdf(((state >> (32 - FMEPF_GAUSS_LUT_BITS)) + 0.5) / FMEPF_GAUSS_LUT_SIZE));
-    }
+    std::vector<uint16_t> index(PROPAGATE_CV_STREAMS * static_cast<size_t>(n));
+    propagate_cv_draws(&state, n, index.data());  // the kernels' own draws
+    std::vector<float> g(index.size());
+    for (size_t i = 0; i < g.size(); ++i) g[i] = static_cast<float>(inverse_normal_cdf((index[i] + 0.5) / FMEPF_GAUSS_LUT_SIZE));
     FloatFmepfKernels().propagate_cv(s[0].data(), s[1].data(), s[2].data(), s[3].data(), n, g.data(),
                                      static_cast<float>(p(c, "sigma_pos_q8") / 256.0), static_cast<float>(p(c, "sigma_vel_q8") / 256.0));
     return {out("x_float", ArrayRole::kFloat, "f32", s[0]), out("y_float", ArrayRole::kFloat, "f32", s[1]),

@@ -151,7 +151,8 @@ TEST(C64xCalibration, EveryTiKernelWithinTenPercentOfPublished) {
 // Every loop of every plan - our kernels at several frame sizes and model sizes, both roi_match
 // forms, the recognizer's class map and box counts, the TI calibration kernels - is scheduled at
 // an ii no lower than its resource bound nor its recurrence bound. (A pipelined loop of ii > 14 does not fit the SPLOOP buffer: the compiler
-// pipelines it the C64x way, with a branch; propagate_cv's 24-cycle generator chain is one.)
+// pipelines it the C64x way, with a branch; propagate_cv's one-stream generator chain, 24 cycles,
+// was one.)
 void expect_every_loop_at_or_above_its_bounds(const c64x_kernel_plan& plan) {
   ASSERT_GT(plan.n_runs, 0u) << plan.kernel;
   for (unsigned r = 0; r < plan.n_runs; ++r) {

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <climits>
+#include <cmath>
+#include <vector>
+
+#include "dsp_kernels/fmepf/fmepf_tables.h"
 
 #include "dsp_kernels/fmepf/propagate_cv.h"
 #include "tests/dsp_kernels/kernel_harness.hpp"
@@ -79,6 +83,68 @@ TEST(PropagateCv, XorshiftKnownSequenceAndArguments) {
   EXPECT_EQ(propagate_cv(s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), 0, 1, 1, &r), -1);
   EXPECT_EQ(propagate_cv_cn(s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), 1, -1, 1, &r), -1);
   EXPECT_EQ(r, 5u);
+}
+
+// With sigma 16 (1/16 px in UQ8.8) a draw's noise is its table value itself in Q16, so the
+// velocities after one call from zero are the draws: propagate_cv_draws must name the same
+// table entries, particle by particle and stream by stream, and leave the same state.
+TEST(PropagateCv, DrawsHelperNamesTheKernelsNoise) {
+  for (uint32_t seed : {0u, 1u, 0xDEADBEEFu}) {
+    for (int n : {1, 7, 100}) {
+      State s(static_cast<size_t>(n));
+      for (size_t i = 0; i < static_cast<size_t>(n); ++i) s.x[i] = s.y[i] = s.vx[i] = s.vy[i] = 0;
+      s.rng = seed;
+      ASSERT_EQ(propagate_cv(s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), n, 16, 16, &s.rng), 0);
+      uint32_t replay = seed;
+      std::vector<uint16_t> index(4 * static_cast<size_t>(n));
+      propagate_cv_draws(&replay, n, index.data());
+      EXPECT_EQ(replay, s.rng);
+      for (int i = 0; i < n; ++i) {
+        const size_t k = 4 * static_cast<size_t>(i);
+        ASSERT_EQ(s.vx[static_cast<size_t>(i)], fmepf_gauss_icdf_q12[index[k]]) << n << " " << i;
+        ASSERT_EQ(s.vy[static_cast<size_t>(i)], fmepf_gauss_icdf_q12[index[k + 1]]) << n << " " << i;
+        ASSERT_EQ(s.x[static_cast<size_t>(i)], s.vx[static_cast<size_t>(i)] + fmepf_gauss_icdf_q12[index[k + 2]]) << i;
+        ASSERT_EQ(s.y[static_cast<size_t>(i)], s.vy[static_cast<size_t>(i)] + fmepf_gauss_icdf_q12[index[k + 3]]) << i;
+      }
+    }
+  }
+}
+
+// The four streams must be independent noise: over 200 calls of 100 particles (the tracker's
+// loop, state carried), the correlation of any two of a particle's draws, and of a draw with the
+// next particle's from the same stream, stays within 4 standard errors of 0 (1 / sqrt(20000)),
+// and each stream's mean and variance are a standard normal's. Identical or shifted streams (a
+// seeding mistake) correlate fully; the old single stream passed too, so this guards the seeding.
+TEST(PropagateCv, StreamsAreUncorrelatedStandardNormals) {
+  constexpr int kCalls = 200, kN = 100;
+  std::vector<double> g[4];
+  uint32_t state = 12345u;
+  for (int c = 0; c < kCalls; ++c) {
+    std::vector<uint16_t> index(4 * kN);
+    propagate_cv_draws(&state, kN, index.data());
+    for (int i = 0; i < kN; ++i)
+      for (int k = 0; k < 4; ++k) g[k].push_back(fmepf_gauss_icdf_q12[index[4 * static_cast<size_t>(i) + static_cast<size_t>(k)]] / 4096.0);
+  }
+  const double m = static_cast<double>(g[0].size()), limit = 4.0 / std::sqrt(m);
+  const auto mean = [&](const std::vector<double>& v, size_t from, size_t to) {
+    double s = 0;
+    for (size_t i = from; i < to; ++i) s += v[i];
+    return s / static_cast<double>(to - from);
+  };
+  for (int a = 0; a < 4; ++a) {
+    double var = 0;
+    for (double v : g[a]) var += v * v;
+    EXPECT_NEAR(mean(g[a], 0, g[a].size()), 0.0, limit) << a;
+    EXPECT_NEAR(var / m, 1.0, 0.05) << a;
+    double lag = 0;
+    for (size_t i = 0; i + 1 < g[a].size(); ++i) lag += g[a][i] * g[a][i + 1];
+    EXPECT_NEAR(lag / (m - 1), 0.0, limit) << "stream " << a << " with itself, next particle";
+    for (int b = a + 1; b < 4; ++b) {
+      double cross = 0;
+      for (size_t i = 0; i < g[a].size(); ++i) cross += g[a][i] * g[b][i];
+      EXPECT_NEAR(cross / m, 0.0, limit) << "streams " << a << " and " << b;
+    }
+  }
 }
 
 }  // namespace

@@ -221,10 +221,13 @@ TEST(FixedVsFloat, PropagationWithinTheBound) {
     uint32_t state = static_cast<uint32_t>(rng()) | 1u, replay = state;
     ASSERT_EQ(propagate_cv_cn(q[0].data(), q[1].data(), q[2].data(), q[3].data(), n, sp, sv, &state), 0);
     // the same draws through the exact inverse CDF (bisection on erfc, as the table's definition)
-    std::vector<float> g(static_cast<size_t>(4 * n));
-    for (auto& v : g) {
-      replay = propagate_cv_xorshift32(replay);
-      const double p = ((replay >> 22) + 0.5) / 1024.0;
+    std::vector<uint16_t> index(static_cast<size_t>(4 * n));
+    propagate_cv_draws(&replay, n, index.data());  // the kernel's draws (four streams)
+    ASSERT_EQ(replay, state);                       // ... advancing the state as the kernel did
+    std::vector<float> g(index.size());
+    for (size_t k = 0; k < g.size(); ++k) {
+      float& v = g[k];
+      const double p = (index[k] + 0.5) / 1024.0;
       double lo = -10, hi = 10;
       for (int it = 0; it < 100; ++it) ((0.5 * std::erfc(-0.5 * (lo + hi) / std::sqrt(2.0)) < p) ? lo : hi) = 0.5 * (lo + hi);
       v = static_cast<float>(0.5 * (lo + hi));
