@@ -18,7 +18,7 @@ std::string hex32(uint32_t v) {
 Cpu::Cpu(Memory& memory) : memory_(memory) {}
 
 uint32_t Cpu::control(unsigned c) const {
-  if (c == kTscl) return uint32_t(cycle_);
+  if (c == kTscl) return uint32_t(cycles());
   return ctrl_[c & 31u];
 }
 
@@ -354,7 +354,7 @@ void Cpu::issue(const Insn& in) {
       ctrl_[in.k] = a;
       return;
     case Op::MVCFROM:
-      if (in.k == kTscl) ctrl_[kTsch] = uint32_t(cycle_ >> 32);  // reading TSCL latches TSCH
+      if (in.k == kTscl) ctrl_[kTsch] = uint32_t(cycles() >> 32);  // reading TSCL latches TSCH
       schedule(in.dst, control(unsigned(in.k)), 0);
       return;
     case Op::NOP: return;

@@ -53,7 +53,18 @@ class Cpu {
   void set_control(unsigned c, uint32_t value) { ctrl_[c & 31u] = value; }
   uint32_t pc() const { return pc_; }
   void set_pc(uint32_t address);
-  uint64_t cycles() const { return cycle_; }
+  // Cycles since reset as TSCL counts them: issue cycles (over the clock ratio, normally 1) plus
+  // memory stalls.
+  uint64_t cycles() const { return cycle_ / clock_ratio_ + stall_cycles_; }
+  // Issue cycles alone (execute packets and their NOP cycles).
+  uint64_t issue_cycles() const { return cycle_; }
+  // `ratio` issue cycles per TSCL tick: a core that many times faster than the time base its
+  // peripherals and TSCL keep (a functional run that must not fall behind real time); 1 otherwise.
+  void set_clock_ratio(unsigned ratio) { clock_ratio_ = ratio == 0 ? 1 : ratio; }
+  // A memory system holding the core (a slow peripheral read, a wait for the bus): the whole
+  // pipeline freezes (SPRU732 ch. 4: a stall holds every stage), so results in flight keep their
+  // delay slots counted in issue cycles; only the cycle counter moves on.
+  void stall(uint64_t cycles) { stall_cycles_ += cycles; }
   uint64_t instructions() const { return instructions_; }
 
   // Runs execute packets until the program counter reaches stop_address (e.g. the return
@@ -63,6 +74,9 @@ class Cpu {
   void set_breakpoints(std::vector<uint32_t> addresses) { breakpoints_ = std::move(addresses); }
   // Executes exactly one execute packet (its issue cycle and NOP cycles).
   void step();
+  // Completes every write still in its delay slots and drops branches in flight: before a
+  // debugger-style redirection of the core (set_pc to a function to call).
+  void drain();
 
   // The decoded execute packet at address (decoding on first use). Throws DecodeError.
   const ExecutePacket& packet_at(uint32_t address);
@@ -86,7 +100,6 @@ class Cpu {
   void schedule_pair(uint8_t even, uint64_t value, unsigned delay);
   void branch_to(uint32_t target);
   bool end_cycle();  // commits the writes due now; true when a branch lands
-  void drain();
   bool predicate_true(const Insn& in) const;
   uint64_t read_long(uint8_t r, bool is_signed) const;
   ExecutePacket decode_packet(uint32_t address);
@@ -99,7 +112,9 @@ class Cpu {
   std::array<uint32_t, 64> regs_{};
   std::array<uint32_t, 32> ctrl_{};
   uint32_t pc_ = 0;
-  uint64_t cycle_ = 0;
+  uint64_t cycle_ = 0;         // issue cycles: the delay-slot ring is indexed by it
+  uint64_t stall_cycles_ = 0;  // memory stalls (stall())
+  unsigned clock_ratio_ = 1;
   uint64_t instructions_ = 0;
   bool idle_ = false;
   std::array<Slot, 8> slots_{};

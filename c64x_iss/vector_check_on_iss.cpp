@@ -1,22 +1,13 @@
 #include "c64x_iss/vector_check_on_iss.hpp"
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
+#include "c64x_iss/built_elves.hpp"
 #include "c64x_iss/program_run.hpp"
 
-#ifndef OMNINAV_C64X_VECTOR_CHECK_ELF
-#define OMNINAV_C64X_VECTOR_CHECK_ELF ""
-#endif
-
 namespace omninav::c64x {
-
-std::string vector_check_elf() {
-  if (const char* e = std::getenv("OMNINAV_C64X_VECTOR_CHECK_ELF")) return e;
-  return OMNINAV_C64X_VECTOR_CHECK_ELF;
-}
 
 int vector_check_on_iss(const std::string& vectors_dir, unsigned long random, unsigned long seed, std::ostream& out) {
   const std::string elf = vector_check_elf();

@@ -9,10 +9,6 @@
 
 namespace omninav::c64x {
 
-// The ELF this build made ("" when no tic6x-elf toolchain was found at configure time);
-// OMNINAV_C64X_VECTOR_CHECK_ELF in the environment overrides it.
-std::string vector_check_elf();
-
 // vector_check's exit status (0: every case passes, 1: a mismatch). Throws std::invalid_argument
 // when the ELF is missing and the ISS's errors when the simulation faults.
 int vector_check_on_iss(const std::string& vectors_dir, unsigned long random, unsigned long seed, std::ostream& out);

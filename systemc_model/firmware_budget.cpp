@@ -2,6 +2,7 @@
 
 #include "firmware/app/pose_frame.h"
 #include "systemc_model/firmware_top.hpp"
+#include "systemc_model/iss_firmware.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -106,6 +107,14 @@ FirmwareBudgetOutput run_firmware_budget(const FirmwareBudgetConfig& config) {
   FirmwareTop top("dm6437", params, trace, flags,
                   [feed](unsigned k, const uint8_t** uyvy, unsigned* w, unsigned* h) { return feed->get(k, uyvy, w, h); },
                   config.site, config.frames + 8, static_cast<int>(config.frames) - 1);
+  std::unique_ptr<IssFirmware> iss;
+  if (!config.iss_elf.empty()) {
+    try {
+      iss = std::make_unique<IssFirmware>(config.iss_elf, top.core, top.l2, top.ddr2, config.site, config.iss_clock_ratio);
+    } catch (const c64x::ElfError& e) {
+      throw std::invalid_argument(e.what());
+    }
+  }
   const double period = top.ccdc.frame_ns();
   const auto per_frame = static_cast<size_t>(POSE_FRAME_BYTES);
 
@@ -206,6 +215,7 @@ FirmwareBudgetOutput run_firmware_budget(const FirmwareBudgetConfig& config) {
   out.budget = {
       {"config",
        {{"mode", "firmware in the loop"},
+        {"core", iss ? "iss" : "analytic"},
         {"input", config.input},
         {"frames", config.frames},
         {"width", config.width},
@@ -237,6 +247,7 @@ FirmwareBudgetOutput run_firmware_budget(const FirmwareBudgetConfig& config) {
       {"intc_vdint0_missed", top.intc.overrun(kEventVdint0)},
       {"host_stack_bytes_max", top.core.host_stack_bytes()},
       {"model_flags", flags.all()}};
+  if (iss) out.budget["iss"] = iss->summary();
   trace.set_event_window(keep_from, keep_to);
   out.trace = trace.chrome_trace();
   out.uart = top.uart.sent();

@@ -24,6 +24,8 @@ struct FirmwareBudgetConfig {
   unsigned sequence_frames = 0;  // frames in the file
   unsigned frames = 0;           // frames to budget (<= sequence_frames)
   nlohmann::json input = nlohmann::json::object();  // what the caller ran it on (for config)
+  std::string iss_elf;  // empty: the host build runs on the analytic core; else this C64x+ ELF on the ISS
+  unsigned iss_clock_ratio = 1;  // ISS issue cycles per 594 MHz tick (iss_firmware.hpp)
 };
 
 struct FirmwareBudgetOutput {

@@ -241,10 +241,38 @@ void FirmwareCore::charge_libm(const char* function, double cycles, bool with_ar
   in_firmware_ = was;
 }
 
+bool FirmwareCore::end_frame(bool pair_changed, unsigned pose_status) {
+  current_->end_ns = now_ns();
+  current_->pair_changed = pair_changed;
+  current_->pose_status = pose_status;
+  current_->edma_busy_ns = busy_edma() - busy_edma_at_start_;
+  current_->ddr2_busy_ns = trace_.busy_ns("ddr2") - busy_ddr2_at_start_;
+  const bool last = current_->source >= last_source_;
+  current_ = nullptr;
+  return last;
+}
+
+void FirmwareCore::stop(const std::string& who, const std::string& why) {
+  flags_.fatal(who, why);
+  halt();
+}
+
+void FirmwareCore::note_cycles(const std::string& category, double cycles, bool kernel) {
+  if (current_ == nullptr || cycles <= 0.0) return;
+  (kernel ? current_->kernel_cycles : current_->other_cycles)[category] += cycles;
+  if (kernel) ++current_->kernel_calls[category];
+}
+
 void FirmwareCore::run() {
   const char top = 0;
   stack_top_ = &top;
   g_active = this;
+  if (program_) {
+    program_();
+    finished_ = true;
+    g_active = nullptr;
+    return;
+  }
   hal_dm6437_init();
   init_problem_ = fw_init(&site_);
   if (init_problem_ != FW_SITE_OK) {
@@ -257,14 +285,7 @@ void FirmwareCore::run() {
     const int more = fw_process_frame();
     in_firmware_ = false;
     if (!more || current_ == nullptr) break;
-    current_->end_ns = now_ns();
-    current_->pair_changed = fw_current_pair() != pair;
-    current_->pose_status = fw_last_pose()->status;
-    current_->edma_busy_ns = busy_edma() - busy_edma_at_start_;
-    current_->ddr2_busy_ns = trace_.busy_ns("ddr2") - busy_ddr2_at_start_;
-    const bool last = current_->source >= last_source_;
-    current_ = nullptr;
-    if (last) break;
+    if (end_frame(fw_current_pair() != pair, fw_last_pose()->status)) break;
   }
   hal_dm6437_uart_flush();  // the last pose's FIFO loads still queued when the run stops
   finished_ = true;

@@ -33,6 +33,7 @@
 
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -91,6 +92,22 @@ class FirmwareCore : public sc_core::sc_module {
   // A libm call at `cycles`; with_arithmetic: plus the double arithmetic that surrounds such calls
   // in the firmware's double code (double_ops_per_libm_call), not for floor/fmod-like helpers.
   void charge_libm(const char* function, double cycles, bool with_arithmetic);
+  // Another way to run the firmware on this core's thread (the C64x+ ISS on the firmware's ELF,
+  // iss_firmware.hpp) in place of the host build: it reaches the bus through bus_read/bus_write,
+  // reports frames with frame_handed and end_frame, and records its measured cycles with
+  // note_cycles. Set before the simulation starts.
+  void set_program(std::function<void()> program) { program_ = std::move(program); }
+  // Closes the frame frame_handed opened; true when it was the last frame to run.
+  bool end_frame(bool pair_changed, unsigned pose_status);
+  bool in_frame() const { return current_ != nullptr; }
+  unsigned frames_to_run() const { return frames_to_run_; }
+  // Cycles measured rather than modelled, for the current frame's record (no time passes).
+  void note_cycles(const std::string& category, double cycles, bool kernel);
+  void note_work(hal_work kind) {
+    if (kind == HAL_WORK_RECOGNITION && current_ != nullptr) current_->recognition = true;
+  }
+  // Stops the run: `why` goes into model_flags as fatal.
+  [[noreturn]] void stop(const std::string& who, const std::string& why);
   // False while model code runs on this thread (a bus access, a kernel hook): only the
   // firmware's own calls are charged.
   bool in_firmware() const { return in_firmware_; }
@@ -101,7 +118,7 @@ class FirmwareCore : public sc_core::sc_module {
   void spend(const std::string& category, double cycles, std::map<std::string, double>* into);
   void transact(tlm::tlm_command command, uint32_t address, uint32_t& value);
   void poll_wait(uint32_t address);
-  void halt();
+  [[noreturn]] void halt();
   std::string poll_category(uint32_t address) const;
 
   const Dm6437Params& params_;
@@ -122,6 +139,7 @@ class FirmwareCore : public sc_core::sc_module {
   bool finished_ = false;
   int init_problem_ = 0;
   bool in_firmware_ = false;
+  std::function<void()> program_;
   uint64_t next_l2_window_ = 0;
   // Polling detection.
   uint32_t last_read_address_ = 0, last_read_value_ = 0;

@@ -1,12 +1,14 @@
 // omninav budget --input DIR|FILE [--camera C] [--map M] [--frames N] [--particles N] [--window PX]
-//                [--seed S] [--ddr2-mhz F] [--verbose] --out DIR [--force]
+//                [--seed S] [--ddr2-mhz F] [--core analytic|iss [--iss-clock-ratio K]] [--verbose] --out DIR [--force]
 // Firmware in the loop: the firmware itself (firmware/app over hal/dm6437, its register code
 // against the model's registers) runs on the DM6437 model over the sequence's frames, which the
 // model's CCDC captures field by field. This process opens the input (as `omninav run` does),
 // writes the frames as raw UYVY and the firmware's site table (firmware_site, as `run --engine
 // firmware` builds it) into DIR/.budget_scratch, and runs omninav-sc on them once; DIR gets
 // budget.json (per-frame records, latency, dropped frames, the worst frame), trace.json (the worst
-// frame) and uart.bin (the firmware's UART bytes).
+// frame) and uart.bin (the firmware's UART bytes). --core iss runs the firmware's C64x+ ELF
+// (firmware/gcc, built by this build's tic6x-elf toolchain) on the instruction-set simulator in
+// the same model instead of its host build (systemc_model/iss_firmware.hpp).
 //
 // omninav budget [--landmarks N] [--particles N] [--frames K] [--sweep] [--ddr2-mhz F] [--seed S]
 //                --out DIR [--force]
@@ -15,6 +17,7 @@
 // with traces for the asked configuration (DIR/trace.json, DIR/budget.vcd), one per sweep point
 // (landmarks 1-64 x particles 50-400 with --sweep), and a search over landmarks at 100 particles
 // for the largest count that holds 25 frames/s. Writes DIR/budget.json (keys: docs/file_formats.md).
+#include "c64x_iss/built_elves.hpp"
 #include "host_ref/cli/command_registry.hpp"
 #include "host_ref/common/user_error.hpp"
 #include "host_ref/firmware_host/firmware_runner.hpp"
@@ -57,6 +60,8 @@ struct BudgetOptions {
   std::string input, camera, map;
   int window_px = 16;        // as `omninav run` (the paper's 30 for its landmarks)
   bool frames_given = false;  // --frames with --input: at most this many (default: all)
+  std::string core = "analytic";  // or "iss": the firmware's C64x+ ELF on the instruction-set simulator
+  unsigned iss_clock_ratio = 1;    // --core iss: issue cycles per 594 MHz tick
 };
 
 fs::path simulator_path() {
@@ -166,6 +171,14 @@ FirmwareInputs open_firmware_inputs(const BudgetOptions& o) {
 void run_firmware_budget_command(const BudgetOptions& o) {
   const fs::path out(o.out);
   for (const char* name : {"budget.json", "trace.json", "uart.bin"}) ensure_writable((out / name).string(), o.force);
+  std::string iss_elf;
+  if (o.core == "iss") {
+    iss_elf = c64x::firmware_elf();
+    if (iss_elf.empty() || !fs::exists(iss_elf))
+      throw UserError("--core iss: no C64x+ build of the firmware (" +
+                      (iss_elf.empty() ? std::string("this build found no tic6x-elf toolchain") : iss_elf + " is missing") +
+                      "; ./dev toolchain, then ./dev build)");
+  }
   FirmwareInputs in = open_firmware_inputs(o);
   FirmwareRunOptions options;
   options.particles = static_cast<int>(o.particles);
@@ -216,6 +229,7 @@ void run_firmware_budget_command(const BudgetOptions& o) {
                                    "--input-json", input.dump(),
                                    "--out", out.string()};
   if (o.verbose) args.push_back("--verbose");
+  if (!iss_elf.empty()) args.insert(args.end(), {"--iss-elf", iss_elf, "--iss-clock-ratio", std::to_string(o.iss_clock_ratio)});
   setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);
   run_simulator(sim, args);
   const nlohmann::json budget = read_json(out / "budget.json");
@@ -275,6 +289,16 @@ void add_budget(CLI::App& app) {
   app.add_option("--map", o->map, "landmark map YAML (default: the rendered folder's map.yaml)");
   app.add_option("--window", o->window_px, "with --input: the firmware's tracked window side (the paper: 30)")
       ->capture_default_str();
+  app.add_option("--core", o->core,
+                 "with --input: the firmware's host build on the analytic core (cycle model), or its C64x+ ELF "
+                 "(firmware/gcc) on the instruction-set simulator")
+      ->check(CLI::IsMember({"analytic", "iss"}))
+      ->capture_default_str();
+  app.add_option("--iss-clock-ratio", o->iss_clock_ratio,
+                 "with --core iss: the core executes K cycles per 594 MHz tick of TSCL and the peripherals "
+                 "(a functional run that cannot fall behind the camera; 1 = the DM6437's timing)")
+      ->check(CLI::Range(1u, 64u))
+      ->capture_default_str();
   app.add_flag("--verbose", o->verbose, "keep SystemC's own info messages");
   app.add_option("--seed", o->seed, "seed of the track motion");
   app.add_option("--ddr2-mhz", o->ddr2_mhz, "DDR2 clock in MHz (EVM: 162)")->check(CLI::Range(50.0, 800.0));
@@ -285,8 +309,9 @@ void add_budget(CLI::App& app) {
     o->frames_given = app.count("--frames") > 0;
     if (!o->input.empty() && (app.count("--landmarks") || app.count("--sweep")))
       throw UserError("--landmarks and --sweep are the synthetic frame loop's; with --input the firmware tracks its pairs");
-    if (o->input.empty() && (app.count("--camera") || app.count("--map") || app.count("--window")))
-      throw UserError("--camera, --map and --window go with --input");
+    if (o->input.empty() && (app.count("--camera") || app.count("--map") || app.count("--window") || app.count("--core")))
+      throw UserError("--camera, --map, --window and --core go with --input");
+    if (o->core != "iss" && app.count("--iss-clock-ratio")) throw UserError("--iss-clock-ratio goes with --core iss");
     run_budget_command(*o);
   });
 }

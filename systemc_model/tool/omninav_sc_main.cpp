@@ -6,10 +6,11 @@
 // writes DIR/budget.json (one configuration), and unless --no-trace DIR/trace.json and
 // DIR/budget.vcd.
 //   omninav-sc --firmware-frames FILE --size WxH --sequence-frames N --site FILE --frames K
-//              [--input-json TEXT] [--set name=value ...] [--verbose] --out DIR
+//              [--input-json TEXT] [--iss-elf ELF [--iss-clock-ratio K]] [--set name=value ...] [--verbose] --out DIR
 // runs the firmware itself in the model over the raw UYVY frames (the site table is the fw_site
 // `omninav budget --input` wrote) and writes DIR/budget.json, DIR/trace.json (the worst frame) and
-// DIR/uart.bin. Bad input: one line on stderr, exit status 2; a run a register model stopped
+// DIR/uart.bin; with --iss-elf the firmware's C64x+ ELF runs on the ISS (iss_firmware.hpp) instead
+// of its host build. Bad input: one line on stderr, exit status 2; a run a register model stopped
 // (model_flags in budget.json): exit status 4.
 #include "systemc_model/budget_run.hpp"
 #include "systemc_model/firmware_budget.hpp"
@@ -52,7 +53,7 @@ void apply_overrides(omninav::sc::Dm6437Params& params, const std::vector<std::s
 
 int run_firmware(const omninav::sc::Dm6437Params& params, const std::string& frames_path, const std::string& size,
                  unsigned sequence_frames, const std::string& site_path, unsigned frames, const std::string& input_json,
-                 const std::string& out_dir) {
+                 const std::string& iss_elf, unsigned iss_clock_ratio, const std::string& out_dir) {
   using namespace omninav::sc;
   FirmwareBudgetConfig c;
   c.params = params;
@@ -60,6 +61,8 @@ int run_firmware(const omninav::sc::Dm6437Params& params, const std::string& fra
   if (std::sscanf(size.c_str(), "%ux%u", &c.width, &c.height) != 2) throw std::invalid_argument("--size expects WxH");
   c.sequence_frames = sequence_frames;
   c.frames = frames;
+  c.iss_elf = iss_elf;
+  c.iss_clock_ratio = iss_clock_ratio;
   std::ifstream site(site_path, std::ios::binary);
   if (!site.read(reinterpret_cast<char*>(&c.site), sizeof c.site)) throw std::invalid_argument("cannot read " + site_path);
   if (!input_json.empty()) c.input = nlohmann::json::parse(input_json, nullptr, false);
@@ -105,6 +108,11 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--sequence-frames", sequence_frames, "frames in that file");
   app.add_option("--site", site_path, "the firmware's site table (fw_site bytes)");
   app.add_option("--input-json", input_json, "what the frames are (recorded in budget.json)");
+  std::string iss_elf;
+  app.add_option("--iss-elf", iss_elf, "firmware in the loop on the C64x+ ISS: the firmware's tic6x-elf ELF");
+  unsigned iss_clock_ratio = 1;
+  app.add_option("--iss-clock-ratio", iss_clock_ratio, "ISS issue cycles per 594 MHz tick (1: the DM6437)")
+      ->check(CLI::Range(1u, 64u));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -116,7 +124,7 @@ int sc_main(int argc, char* argv[]) {
     if (!firmware_frames.empty()) config.params.cpu_mhz = 594.0;
     apply_overrides(config.params, sets);
     if (!firmware_frames.empty()) return run_firmware(config.params, firmware_frames, size, sequence_frames, site_path,
-                                                      config.frames, input_json, out_dir);
+                                                      config.frames, input_json, iss_elf, iss_clock_ratio, out_dir);
     const std::filesystem::path dir(out_dir);
     std::filesystem::create_directories(dir);
     if (!no_trace) config.vcd_path = (dir / "budget").string();

@@ -1,0 +1,99 @@
+// `omninav budget --input DIR --core iss`: the firmware's C64x+ ELF (firmware/gcc, tic6x-elf-gcc
+// -O3) on the instruction-set simulator inside the DM6437 model, beside the firmware's host build
+// (`omninav run --engine firmware`) on the same rendered paper_path frames. Built only with the
+// tic6x-elf toolchain (tests/CMakeLists.txt). The 50-frame run is in docs/c64x_iss.md.
+#include "tests/host_ref/cli_runner.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <set>
+
+namespace omninav {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_omninav;
+using test::slurp;
+
+constexpr unsigned kFrames = 8, kPoseBytes = 32;
+
+class FirmwareOnIss : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scratch_ = (fs::temp_directory_path() / ("omninav_firmware_on_iss_" + std::to_string(getpid()))).string();
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+    auto r = run_omninav("render --scenario paper_path --frames " + std::to_string(kFrames) + " --out " + scratch_ +
+                             "/clip",
+                         scratch_);
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = run_omninav("run --engine firmware --no-progress --input " + scratch_ + "/clip --out " + scratch_ + "/host",
+                    scratch_);
+    ASSERT_EQ(r.status, 0) << r.err;
+    host_uart_ = slurp(scratch_ + "/host/uart.bin");
+  }
+  static void TearDownTestSuite() { fs::remove_all(scratch_); }
+  static nlohmann::json budget(const std::string& dir) { return nlohmann::json::parse(slurp(dir + "/budget.json")); }
+  static std::string scratch_, host_uart_;
+};
+std::string FirmwareOnIss::scratch_, FirmwareOnIss::host_uart_;
+
+// A core that keeps up (4 issue cycles per tick of the 594 MHz time base) hands every frame to
+// the firmware, so its pose stream must be the host build's byte for byte.
+TEST_F(FirmwareOnIss, TheMachineCodesUartBytesAreTheHostBuildsWhenNoFrameIsDropped) {
+  const std::string out = scratch_ + "/iss4";
+  const auto r = run_omninav("budget --input " + scratch_ + "/clip --core iss --iss-clock-ratio 4 --out " + out, scratch_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(host_uart_.size(), kFrames * kPoseBytes);
+  EXPECT_EQ(slurp(out + "/uart.bin"), host_uart_);
+  const nlohmann::json b = budget(out);
+  EXPECT_EQ(b["config"]["core"], "iss");
+  EXPECT_EQ(b["frames_dropped"], 0);
+  EXPECT_EQ(b["iss"]["clock_ratio"], 4);
+  // The kernels the frame loop calls were measured as executed (outermost calls only).
+  for (const char* kernel : {"roi_match", "particle_weights", "propagate_cv", "resample_q31"}) {
+    const auto& k = b["iss"]["calls"][kernel];
+    EXPECT_GE(k["calls"].get<unsigned>(), kFrames - 1) << kernel;
+    EXPECT_GT(k["cycles_per_call"].get<double>(), 100.0) << kernel;
+  }
+  // A stack deeper than firmware/gcc's static worst case (-fstack-usage) would mean a frame was lost.
+  EXPECT_GT(b["iss"]["stack_bytes_max"].get<unsigned>(), 512u);
+  EXPECT_LE(b["iss"]["stack_bytes_max"].get<unsigned>(), 8192u);
+}
+
+// At the DM6437's own timing the first frame's whole-frame recognition takes more than a frame
+// period on GCC's code: the frames it misses are dropped, the poses it sends are those of the
+// frames budget.json lists as processed, and the first one is the host build's.
+TEST_F(FirmwareOnIss, AtTheChipsTimingEveryPoseSentIsOfAProcessedFrame) {
+  const std::string out = scratch_ + "/iss1";
+  const auto r = run_omninav("budget --input " + scratch_ + "/clip --core iss --out " + out, scratch_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string uart = slurp(out + "/uart.bin");
+  const nlohmann::json b = budget(out);
+  EXPECT_EQ(b["iss"]["clock_ratio"], 1);
+  std::set<unsigned> processed;
+  for (const auto& f : b["frames"])
+    if (!f["dropped"].get<bool>()) processed.insert(f["frame"].get<unsigned>());
+  ASSERT_EQ(uart.size(), processed.size() * kPoseBytes);
+  EXPECT_EQ(processed.size() + b["frames_dropped"].get<unsigned>(), kFrames);
+  ASSERT_GE(uart.size(), kPoseBytes);
+  EXPECT_EQ(uart.substr(0, kPoseBytes), host_uart_.substr(0, kPoseBytes));
+  EXPECT_GT(b["frames"][0]["latency_ms"].get<double>(), 40.0);  // the recognition frame
+}
+
+TEST(FirmwareOnIssOptions, RefusesAClockRatioWithoutTheIssInOneLine) {
+  const std::string scratch = fs::temp_directory_path() / ("omninav_firmware_on_iss_options_" + std::to_string(getpid()));
+  fs::create_directories(scratch);
+  const auto r = run_omninav("budget --input " + scratch + "/none --iss-clock-ratio 4 --out " + scratch + "/bad", scratch);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(test::line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("--iss-clock-ratio goes with --core iss"), std::string::npos) << r.err;
+  fs::remove_all(scratch);
+}
+
+}  // namespace
+}  // namespace omninav
