@@ -154,7 +154,11 @@ printf 'int main(void) { volatile int x = 6; return x * 7 - 42; }\n' > "$WORK/sm
 
 total=$(( $(date +%s) - $(cat "$WORK/started") ))
 cpu_total=$(awk '{ c += $3 } END { printf "%d", c }' "$WORK/stage_times.txt")
+# A cross-check of the stage lines: this invocation's children in all (a stage resumed from an
+# earlier, interrupted invocation keeps the line that invocation wrote, so the two may differ).
+children_cpu
 { echo "name=$TC_NAME"; echo "built=$(date -u +%FT%TZ)"; echo "wall_seconds=$total"; echo "cpu_seconds=$cpu_total"
+  echo "cpu_seconds_this_invocation=$CPU_NOW"
   echo "jobs=$JOBS"; echo "load_average_at_end=$(cut -d' ' -f1-3 /proc/loadavg)"; sed 's/^/stage=/' "$WORK/stage_times.txt"
 } > "$STAGE$TC_PREFIX/$TC_STAMP"
 mv "$STAGE$TC_PREFIX" "$TC_PREFIX"
