@@ -16,29 +16,29 @@ PLAN = {"hist_uv_uyvy": "hist_uv_uyvy", "bhattacharyya_q15": "bhattacharyya_q15"
 # beside the loop the model's plan pipelines. Read off the listings; the cycle figures in the
 # table come from c6x_loops.py and the ISS, not from here.
 WHY = {
-    "bhattacharyya_q15": "one iteration is 4 bins: 4 LDW of the packed histograms, 4 LDH of the square-root "
-                         "table they index, 2 PACK2, 2 DOTP2, ADD - a dependency chain GCC issues once per "
-                         "iteration (LDW, 4 delay slots, LDH, 4, DOTP2, 3, ADD) and waits out: 33 cycles per 4 "
-                         "bins; the model overlaps iterations at the load bound (8 loads on 2 .D units: ii 4)",
-    "hist_uv_uyvy": "one iteration is 4 pixel pairs: 2 LDNDW, then per pair PACKL4/SHRU2/AND and DOTPU4 for the "
-                    "bin (3 delay slots) and an LDH/ADD/STH of its counter (4), the four pairs one after the "
-                    "other: 59 cycles per 4 pairs against the model's ii 7 (the sub-histograms are there so that "
-                    "iterations can overlap)",
-    "roi_match": "no loop is modulo-scheduled (2600 instructions; 35-44 % of the innermost loops' issue cycles "
-                 "are NOPs): the column-count updates and each position's histogram sum run as chains of loads "
-                 "and their 4 delay slots, 128-200 cycles per innermost iteration, where the model's plan "
-                 "pipelines the column counts at ii 4-5 per row step and the positions at ii 13",
+    "bhattacharyya_q15": "one iteration is 4 bins: the packed counts and model words (2 LDW, an LDNDW), 4 EXTU "
+                         "indices, 4 LDH of the square-root table they index, 2 PACK2, 2 DOTP2, the sum - a "
+                         "dependency chain GCC issues once per iteration and waits out (load 4 delay slots, table "
+                         "load 4, DOTP2 3): the iterations do not overlap, where the model pipelines them at the "
+                         "bound of their loads on the two .D units",
+    "hist_uv_uyvy": "one iteration of the 4-pair loop: 2 LDNDW, then per pair PACKL4/SHRU2/AND and DOTPU4 for "
+                    "the bin (3 delay slots) and an LDH/ADD/STH of its counter (4), the four pairs one after the "
+                    "other; GCC's one SPLOOP is the clearing. The model overlaps the 4-pair iterations (the four "
+                    "sub-histograms are there so that it can)",
+    "roi_match": "no loop is modulo-scheduled (over a third of the innermost loops' issue "
+                 "cycles NOPs): the column-count updates and each position's histogram sum run as chains of "
+                 "loads and their 4 delay slots, where the model's plan pipelines the column counts per row "
+                 "step and the positions",
     "particle_weights": "the SPLOOP (ii 1) is a one-STW fill; the likelihood x weight loop (LDW, MAX2, SUB2, MPY2, "
-                        "2 LDHU of the table, MPY32, MPY32U for each of 2 particles, each waiting its delay "
-                        "slots) takes 72 cycles per 2 particles against the model's ii 6, the normalize loop 22 "
-                        "against ii 2",
-    "resample_q31": "GCC pipelines the total (SPLOOP ii 3, the model's ii 2) and the clearing (ii 1, as the model); "
-                    "the count per boundary (LDW, 3 MPY32/MPY32U for the boundary, 2 LDHU of the table, 4 more "
-                    "multiplies, compares) runs unpipelined at 44 cycles per boundary against the model's ii 5",
+                        "2 LDHU of the table, MPY32, MPY32U for each of its 2 particles, each waiting its delay "
+                        "slots) and the normalize loop are not pipelined",
+    "resample_q31": "GCC pipelines the total (SPLOOP ii 3) and the clearing (ii 1); the count per boundary (LDW, "
+                    "MPY32/MPY32U for the boundary, 2 LDHU of the table, 4 more multiplies, compares) runs "
+                    "unpipelined, waiting out each load and multiply",
     "propagate_cv": "per particle four xorshift32 draws, each three dependent shift-xor steps: 12 serial .S/.D "
                     "operations GCC does not interleave with another particle's, then 4 LDH of the Gaussian table "
-                    "(two waits of 4 delay slots) and 2 MPY2 (3 each): 75 cycles per particle against the "
-                    "model's ii 24 (the draws of successive particles overlapped)",
+                    "(two waits of 4 delay slots) and 2 MPY2 (3 each), where the model overlaps the draws of "
+                    "successive particles",
 }
 
 
