@@ -35,10 +35,10 @@ WHY = {
     "resample_q31": "GCC pipelines the total (SPLOOP ii 3) and the clearing (ii 1); the count per boundary (LDW, "
                     "MPY32/MPY32U for the boundary, 2 LDHU of the table, 4 more multiplies, compares) runs "
                     "unpipelined, waiting out each load and multiply",
-    "propagate_cv": "per particle four xorshift32 draws, each three dependent shift-xor steps: 12 serial .S/.D "
-                    "operations GCC does not interleave with another particle's, then 4 LDH of the Gaussian table "
-                    "(two waits of 4 delay slots) and 2 MPY2 (3 each), where the model overlaps the draws of "
-                    "successive particles",
+    "propagate_cv": "per particle: the four xorshift32 streams' steps side by side, 4 LDH of the Gaussian "
+                    "table (two waits of 4 delay slots), 2 MPY2 (3 each), the loads and stores of x, y, vx, vy - "
+                    "GCC issues it once per particle and waits out each latency, where the model overlaps "
+                    "successive particles at the recurrence of one xorshift",
 }
 
 
