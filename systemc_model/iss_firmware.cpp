@@ -64,20 +64,29 @@ class IssFirmware::Bus final : public c64x::Memory {
   }
   uint64_t read(uint32_t address, unsigned size) override {
     if (const uint8_t* p = locate(address, size)) {
+      count(address);
       uint64_t v = 0;
       std::memcpy(&v, p, size);
       return v;
     }
     register_access(address, size);
+    ++accesses_[kRegisters];
     return owner_.bus_read(address);
   }
   void write(uint32_t address, unsigned size, uint64_t value) override {
     if (uint8_t* p = locate(address, size)) {
+      count(address);
       std::memcpy(p, &value, size);
       return;
     }
     register_access(address, size);
+    ++accesses_[kRegisters];
     owner_.bus_write(address, static_cast<uint32_t>(value));
+  }
+  // Loads and stores per kind of memory (and each packet's first fetch, decoded once).
+  nlohmann::json accesses() const {
+    return {{"l2_sram", accesses_[0]}, {"l1d_sram", accesses_[1]}, {"ddr2_cached", accesses_[2]},
+            {"ddr2_uncached", accesses_[3]}, {"registers", accesses_[kRegisters]}};
   }
   void load_bytes(uint32_t address, const uint8_t* data, size_t count) override {
     uint8_t* p = locate(address, count);
@@ -111,8 +120,16 @@ class IssFirmware::Bus final : public c64x::Memory {
       throw c64x::MemoryFault("iss: a " + std::to_string(size) + "-byte access to " + hex(address) +
                               " (no memory there; registers take aligned 32-bit accesses)");
   }
+  // DDR2 from kFirmwareFramesAddress on is DDR2_FRAMES, which the HAL leaves uncached (MAR129+).
+  void count(uint32_t address) {
+    if (address - kL2Base < regions_[0].bytes) ++accesses_[0];
+    else if (address - kL1dSramBase < kL1dSramBytes) ++accesses_[1];
+    else ++accesses_[address < kFirmwareFramesAddress ? 2 : 3];
+  }
+  static constexpr unsigned kRegisters = 4;
   IssFirmware& owner_;
   Region regions_[3];
+  uint64_t accesses_[5] = {};
   std::vector<uint8_t> l1d_sram_;
 };
 
@@ -339,6 +356,7 @@ nlohmann::json IssFirmware::summary() const {
           {"cpu_seconds", cpu_seconds_},
           {"issue_mcycles_per_cpu_second", cpu_seconds_ > 0.0 ? static_cast<double>(issued) / cpu_seconds_ / 1e6 : 0.0},
           {"quantum_cycles", kQuantumCycles},
+          {"memory_accesses", bus_->accesses()},
           {"stack_bytes_max", stack_low_ == 0xFFFFFFFFu ? 0u : stack_top_ - stack_low_},
           {"calls", kernels}};
 }

@@ -106,6 +106,13 @@ def main():
            "process's CPU time, the DM6437 model around it included (wall time on this shared machine says "
            "more of the other jobs); the TSCL count also holds the slept polling.", ""]
 
+    m = i4["memory_accesses"]
+    md += [f"Memory the machine code touched in the ratio-4 run (loads and stores; each is zero-wait on the ISS): "
+           f"L2 SRAM {m['l2_sram'] / 1e6:.1f} M, the stack in L1D SRAM {m['l1d_sram'] / 1e6:.1f} M, cacheable DDR2 "
+           f"{m['ddr2_cached'] / 1e6:.1f} M (the recognizer's fw_ddr2_* buffers, code tables), uncached DDR2 "
+           f"{m['ddr2_uncached'] / 1e6:.1f} M (the capture frames), {m['registers']} register accesses. On the chip "
+           "every uncached load waits for DDR2 and a cacheable one does on every L1D miss (32 KB L1D, L2 all SRAM: no L2 cache), so the "
+           "recognition frames would take longer still than the ISS's count.", ""]
     md += ["## ISS cycles per kernel call against the model, the same calls", "",
            "The run with ratio 4 processes exactly the frames the analytic core does, so each kernel is called "
            "with the same arguments in both: the model column is the analytic core's charge for those calls "
