@@ -36,12 +36,12 @@ set(_listing ${CMAKE_BINARY_DIR}/c64x/vector_check.lst)
 set(OMNINAV_C64X_CFLAGS -march=c64x+ -O3 -fno-modulo-sched -std=gnu99 -I${PROJECT_SOURCE_DIR} CACHE STRING "tic6x-elf-gcc flags of the ISS build")
 add_custom_command(OUTPUT ${_elf} ${_listing}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/c64x
-  COMMAND ${OMNINAV_TIC6X_GCC} ${OMNINAV_C64X_CFLAGS} -include ${CMAKE_CURRENT_SOURCE_DIR}/iss_clock.h
+  COMMAND ${OMNINAV_TIC6X_GCC} ${OMNINAV_C64X_CFLAGS}
           ${_sources} ${OMNINAV_TIC6X_PREFIX}/tic6x-elf/lib/crt0.o -T ${CMAKE_CURRENT_SOURCE_DIR}/iss.ld
           -Wl,--no-warn-rwx-segments -Wl,-Map=${CMAKE_BINARY_DIR}/c64x/vector_check.map -o ${_elf}
           -lm -Wl,--start-group -lc -lsim -Wl,--end-group
   COMMAND sh -c "'${OMNINAV_TIC6X_PREFIX}/bin/tic6x-elf-objdump' -d '${_elf}' > '${_listing}'"
-  DEPENDS ${_sources} ${CMAKE_CURRENT_SOURCE_DIR}/iss.ld ${CMAKE_CURRENT_SOURCE_DIR}/iss_clock.h
+  DEPENDS ${_sources} ${_vc}/vc_clock.h ${CMAKE_CURRENT_SOURCE_DIR}/iss.ld
   COMMENT "tic6x-elf-gcc: vector_check.elf for the ISS" VERBATIM)
 add_custom_target(c64x_vector_check_elf ALL DEPENDS ${_elf})
 set(OMNINAV_C64X_VECTOR_CHECK_ELF ${_elf} PARENT_SCOPE)

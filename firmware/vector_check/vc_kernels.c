@@ -244,8 +244,8 @@ static const char *const param_names[VC_KERNELS][8] = {
     {"n", "k_q8", 0, 0, 0, 0, 0, 0},
     {"n", "u_stride", 0, 0, 0, 0, 0, 0},
     {"n", "sigma_pos_q8", "sigma_vel_q8", 0, 0, 0, 0, 0},
-    {"stride", "x0", "y0", "w", "h", "mask_stride", "box_u", "box_v"}, /* random cases only, no vectors yet */
-    {"map_stride", "w", "y_from", "y_to", "counts_stride", 0, 0, 0}, /* random cases only */
+    {"stride", "x0", "y0", "w", "h", "mask_stride", "box_u", "box_v"},
+    {"map_stride", "w", "y_from", "y_to", "counts_stride", 0, 0, 0},
 };
 /* The expected arrays, in the order call_kernel lays out its output block. */
 static const char *const expected_names[VC_KERNELS][5] = {
@@ -269,8 +269,8 @@ int vc_run_case(const vc_case *c, vc_result *r)
   unsigned long offset = 0;
   memset(r, 0, sizeof *r);
   memset(&in, 0, sizeof in);
-  if (k < 0 || k >= VC_FIRST_RANDOM_ONLY) {
-    printf("vector_check: %s kernel %s\n", k < 0 ? "unknown" : "no committed vectors for the", c->kernel);
+  if (k < 0) {
+    printf("vector_check: unknown kernel %s\n", c->kernel);
     return -1;
   }
   for (i = 0; i < 8 && param_names[k][i]; ++i) in.p[i] = vc_param(c, param_names[k][i], &ok);
@@ -283,7 +283,9 @@ int vc_run_case(const vc_case *c, vc_result *r)
     case 2: ok = COPY(frame, const unsigned char *, "frame", 0) && COPY(model_q15, const int16_t *, "model_q15", 0); break;
     case 3: ok = COPY(rho_q15, const int16_t *, "rho_q15", 0) && COPY(weights, const uint32_t *, "prior_q31", 0); break;
     case 4: ok = COPY(weights, const uint32_t *, "w_q31", 0) && COPY(u_q16, const uint16_t *, "u_q16", 0); break;
-    default: {
+    case 6: ok = COPY(frame, const unsigned char *, "frame", 0); break;
+    case 7: ok = COPY(frame, const unsigned char *, "map", 0) && COPY(state[0], const int32_t *, "counts_in", 0); break;
+    default: { /* propagate_cv */
       const unsigned char *state = vc_array_at(c, "rng_state", 0);
       ok = COPY(state[0], const int32_t *, "x_q16", 0) && COPY(state[1], const int32_t *, "y_q16", 0) &&
            COPY(state[2], const int32_t *, "vx_q16", 0) && COPY(state[3], const int32_t *, "vy_q16", 0) && state != 0;

@@ -18,9 +18,6 @@ typedef struct vc_result {
 int vc_run_case(const vc_case *c, vc_result *r);
 
 #define VC_KERNELS 8
-/* Kernels from this index on (the recognizer's class map and box counts) have seeded random cases
- * but no committed vectors yet. */
-#define VC_FIRST_RANDOM_ONLY 6
 extern const char *const vc_kernel_names[VC_KERNELS];
 
 /* `cases` random cases of kernel k (0 .. VC_KERNELS - 1) from `seed`: returns the mismatches;

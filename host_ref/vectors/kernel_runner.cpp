@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
+#include "algo/recognition/class_membership.hpp"
 #include "algo/tracking/float_fmepf_kernels.hpp"
 
 extern "C" {
@@ -13,6 +16,8 @@ extern "C" {
 #include "dsp_kernels/fmepf/propagate_cv.h"
 #include "dsp_kernels/fmepf/resample_q31.h"
 #include "dsp_kernels/fmepf/roi_match.h"
+#include "dsp_kernels/recognition/box_counts.h"
+#include "dsp_kernels/recognition/class_map_uyvy.h"
 }
 
 namespace omninav::vectors {
@@ -103,6 +108,30 @@ std::vector<VectorArray> fixed_propagate(const VectorCase& c, KernelForm form) {
           out("rng_state_out", ArrayRole::kExpected, "u32", state)};
 }
 
+// The class box of a class_map_uyvy case: box_u, box_v = lo | hi << 8.
+std::array<uint8_t, 4> case_box(const VectorCase& c) {
+  const int u = p(c, "box_u"), v = p(c, "box_v");
+  return {static_cast<uint8_t>(u & 0xFF), static_cast<uint8_t>(u >> 8), static_cast<uint8_t>(v & 0xFF), static_cast<uint8_t>(v >> 8)};
+}
+
+std::vector<VectorArray> fixed_class_map(const VectorCase& c, KernelForm form) {
+  const auto frame = c.array("frame").as<uint8_t>();
+  const auto box = case_box(c);
+  std::vector<uint8_t> map(static_cast<size_t>(p(c, "mask_stride") * p(c, "h")), 0xA5);  // bytes past w stay 0xA5
+  auto kernel = form == KernelForm::kIntrinsic ? class_map_uyvy : class_map_uyvy_cn;
+  require(kernel(frame.data(), p(c, "stride"), p(c, "x0"), p(c, "y0"), p(c, "w"), p(c, "h"), box.data(), map.data(),
+                 p(c, "mask_stride")), c);
+  return {out("map", ArrayRole::kExpected, "u8", map)};
+}
+
+std::vector<VectorArray> fixed_box_counts(const VectorCase& c, KernelForm form) {
+  const auto map = c.array("map").as<uint8_t>();
+  auto table = c.array("counts_in").as<int32_t>();
+  auto kernel = form == KernelForm::kIntrinsic ? box_counts_rows : box_counts_rows_cn;
+  require(kernel(map.data(), p(c, "map_stride"), p(c, "w"), p(c, "y_from"), p(c, "y_to"), table.data(), p(c, "counts_stride")), c);
+  return {out("counts", ArrayRole::kExpected, "i32", table)};
+}
+
 FloatFmepfKernels float_with_model(const VectorCase& c, int bin_shift) {
   FloatFmepfKernels k;
   std::vector<float> prob;
@@ -122,6 +151,8 @@ std::vector<VectorArray> run_fixed(const VectorCase& c, KernelForm form) {
   if (c.kernel == "particle_weights") return fixed_weights(c, form);
   if (c.kernel == "resample") return fixed_resample(c, form);
   if (c.kernel == "propagate_cv") return fixed_propagate(c, form);
+  if (c.kernel == "class_map_uyvy") return fixed_class_map(c, form);
+  if (c.kernel == "box_counts_rows") return fixed_box_counts(c, form);
   throw std::runtime_error("unknown kernel '" + c.kernel + "'");
 }
 
@@ -179,6 +210,28 @@ std::vector<VectorArray> run_float(const VectorCase& c) {
                                      static_cast<float>(p(c, "sigma_pos_q8") / 256.0), static_cast<float>(p(c, "sigma_vel_q8") / 256.0));
     return {out("x_float", ArrayRole::kFloat, "f32", s[0]), out("y_float", ArrayRole::kFloat, "f32", s[1]),
             out("vx_float", ArrayRole::kFloat, "f32", s[2]), out("vy_float", ArrayRole::kFloat, "f32", s[3])};
+  }
+  if (c.kernel == "class_map_uyvy") {  // the float recognizer's member mask (ClassMembership), pixel by pixel
+    auto bytes = c.array("frame").as<uint8_t>();
+    const int stride = p(c, "stride"), w = p(c, "w"), h = p(c, "h");
+    Frame frame;
+    frame.uyvy = cv::Mat(static_cast<int>(bytes.size()) / stride, stride / 2, CV_8UC2, bytes.data()).clone();
+    const auto box = case_box(c);
+    ColorBox colour;
+    colour.u_lo = box[0], colour.u_hi = box[1], colour.v_lo = box[2], colour.v_hi = box[3];
+    const ClassMembership members(frame, colour, 0, cv::Rect(p(c, "x0"), p(c, "y0"), w, h));
+    std::vector<uint8_t> map(static_cast<size_t>(w * h));
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        map[static_cast<size_t>(y * w + x)] = static_cast<uint8_t>(members.count(cv::Rect(p(c, "x0") + x, p(c, "y0") + y, 1, 1)));
+    return {out("map_float", ArrayRole::kFloat, "u8", map)};
+  }
+  if (c.kernel == "box_counts_rows") {  // the float recognizer's table: cv::integral, as ClassMembership::counts
+    auto map = c.array("map").as<uint8_t>();
+    const int w = p(c, "w"), rows = p(c, "y_to");
+    cv::Mat sums;
+    cv::integral(cv::Mat(rows, w, CV_8U, map.data(), static_cast<size_t>(p(c, "map_stride"))), sums, CV_32S);
+    return {out("counts_float", ArrayRole::kFloat, "i32", std::vector<int32_t>(sums.begin<int32_t>(), sums.end<int32_t>()))};
   }
   throw std::runtime_error("unknown kernel '" + c.kernel + "'");
 }

@@ -28,7 +28,8 @@ struct VectorArray {
 };
 
 struct VectorCase {
-  std::string kernel;  // hist_uv_uyvy, bhattacharyya, roi_match, particle_weights, resample, propagate_cv
+  std::string kernel;  // hist_uv_uyvy, bhattacharyya, roi_match, particle_weights, resample, propagate_cv,
+                      // class_map_uyvy, box_counts_rows
   std::string name;
   std::string source;  // "rendered:<scenario>" or "synthetic" or "edge"
   nlohmann::json params;  // scalar arguments and formats

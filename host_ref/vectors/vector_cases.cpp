@@ -1,14 +1,19 @@
 #include "host_ref/vectors/vector_cases.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numeric>
 #include <random>
 
+#include "algo/map/landmark_map.hpp"
 #include "host_ref/vectors/rendered_inputs.hpp"
 
 extern "C" {
 #include "dsp_kernels/fmepf/fmepf_model.h"
 #include "dsp_kernels/fmepf/hist_uv_uyvy.h"
+#include "dsp_kernels/recognition/box_counts.h"
+#include "dsp_kernels/recognition/class_map_uyvy.h"
 }
 
 namespace omninav::vectors {
@@ -245,6 +250,94 @@ void propagate_cases(std::mt19937& rng, std::vector<VectorCase>& out) {
   add("zero_noise_zero_state", "edge", still, 0u, 0, 0);
 }
 
+// The class box bytes {u_lo, u_hi, v_lo, v_hi} the recognizer kernels take, clamped to 0..255.
+std::array<uint8_t, 4> box_bytes(const ColorBox& b) {
+  const auto level = [](int v) { return static_cast<uint8_t>(std::clamp(v, 0, 255)); };
+  return {level(b.u_lo), level(b.u_hi), level(b.v_lo), level(b.v_hi)};
+}
+
+std::vector<uint8_t> class_map(const UyvyCrop& crop, const std::array<uint8_t, 4>& box) {
+  std::vector<uint8_t> map(static_cast<size_t>(crop.width * crop.height));
+  class_map_uyvy_cn(crop.bytes.data(), crop.stride(), 0, 0, crop.width, crop.height, box.data(), map.data(), crop.width);
+  return map;
+}
+
+// The Table 1 class with the most members in the crop: the landmark's own colour, so the map
+// holds the landmark's disc (ties: the first class).
+std::array<uint8_t, 4> busiest_box(const UyvyCrop& crop) {
+  std::array<uint8_t, 4> best{};
+  long best_members = -1;
+  for (const ColorBox& b : table1_color_boxes()) {
+    const auto map = class_map(crop, box_bytes(b));
+    const long members = std::accumulate(map.begin(), map.end(), 0L);
+    if (members > best_members) best_members = members, best = box_bytes(b);
+  }
+  return best;
+}
+
+void class_map_cases(const std::vector<LandmarkTrack>& tracks, std::mt19937& rng, std::vector<VectorCase>& out) {
+  auto add = [&](const std::string& name, const std::string& source, const UyvyCrop& crop, int x0, int y0, int w, int h,
+                 const std::array<uint8_t, 4>& box, int mask_stride) {
+    VectorCase c = make("class_map_uyvy", name, source,
+                        {{"stride", crop.stride()}, {"x0", x0}, {"y0", y0}, {"w", w}, {"h", h}, {"mask_stride", mask_stride},
+                         {"box_u", box[0] | box[1] << 8}, {"box_v", box[2] | box[3] << 8},
+                         {"format", "map bytes 0/1, h rows of mask_stride (bytes past w: 0xA5, untouched); box_u, box_v = lo | hi << 8, inclusive"}});
+    c.add("frame", ArrayRole::kInput, "u8", crop.bytes);
+    out.push_back(std::move(c));
+  };
+  for (const LandmarkTrack& t : tracks) {
+    if (t.later.empty()) continue;
+    const UyvyCrop& r = t.later.front();
+    const auto box = busiest_box(r);
+    add(r.label, "rendered:" + t.scenario, r, 0, 0, r.width, r.height, box, r.width);
+    // a half pair at both ends of every row (odd x0, even end), one row fewer
+    add(r.label + "_odd_edges", "rendered:" + t.scenario, r, 1, 1, r.width - 2, r.height - 1, box, r.width);
+  }
+  const UyvyCrop noise = synthetic_crop(rng, 24, 4, false);
+  add("empty_box", "edge", noise, 0, 0, 24, 4, {200, 100, 0, 255}, 24);
+  add("full_box", "edge", noise, 0, 0, 24, 4, {0, 255, 0, 255}, 24);
+  add("single_level_box", "edge", noise, 0, 0, 24, 4, {noise.bytes[0], noise.bytes[0], 0, 255}, 24);
+  for (int tail = 0; tail < 8; ++tail) {  // pairs mod 4 = 0..3, a half pair in front or not, a wider mask stride
+    const UyvyCrop strip = synthetic_crop(rng, 24, 2, false);
+    add("tail_x0_" + std::to_string(tail & 1) + "_w" + std::to_string(8 + tail), "edge", strip, tail & 1, 0, 8 + tail, 2,
+        {64, 192, 64, 192}, 8 + tail + 3);
+  }
+}
+
+void box_counts_cases(const std::vector<LandmarkTrack>& tracks, std::mt19937& rng, std::vector<VectorCase>& out) {
+  constexpr int32_t kUnwritten = 0x5A5A5A5A;  // table cells the call must not touch keep it
+  // The table input: rows 0..y_from valid (row 0 zero, then the natural C's sums), the rest and
+  // the columns past w the marker.
+  auto add = [&](const std::string& name, const std::string& source, const std::vector<uint8_t>& map, int map_stride, int w,
+                 int rows, int y_from, int counts_stride) {
+    std::vector<int32_t> table(static_cast<size_t>(counts_stride * (rows + 1)), kUnwritten);
+    std::fill(table.begin(), table.begin() + w + 1, 0);
+    if (y_from > 0) box_counts_rows_cn(map.data(), map_stride, w, 0, y_from, table.data(), counts_stride);
+    for (int r = y_from + 1; r <= rows; ++r) std::fill_n(table.begin() + r * counts_stride, w + 1, kUnwritten);
+    VectorCase c = make("box_counts_rows", name, source,
+                        {{"map_stride", map_stride}, {"w", w}, {"y_from", y_from}, {"y_to", rows}, {"counts_stride", counts_stride},
+                         {"format", "map bytes 0/1; counts int32 summed-area table, y_to + 1 rows of counts_stride, rows <= y_from given"}});
+    c.add("map", ArrayRole::kInput, "u8", map);
+    c.add("counts_in", ArrayRole::kInput, "i32", table);
+    out.push_back(std::move(c));
+  };
+  for (const LandmarkTrack& t : tracks) {
+    if (t.later.empty()) continue;
+    const UyvyCrop& r = t.later.front();
+    const auto map = class_map(r, busiest_box(r));
+    add(r.label, "rendered:" + t.scenario, map, r.width, r.width, r.height, 0, r.width + 1);
+    // the rebuild after a suppression: from the middle row down
+    add(r.label + "_from_row_" + std::to_string(r.height / 2), "rendered:" + t.scenario, map, r.width, r.width, r.height,
+        r.height / 2, r.width + 1);
+  }
+  for (int w = 1; w <= 8; ++w) {  // every tail of the 4-pixel steps, wider strides on both sides
+    std::vector<uint8_t> map(static_cast<size_t>((w + 2) * 5));
+    for (auto& v : map) v = static_cast<uint8_t>(draw(rng, 2));
+    add("tail_w" + std::to_string(w), "edge", map, w + 2, w, 5, 0, w + 3);
+  }
+  add("all_members_64x32", "edge", std::vector<uint8_t>(64 * 32, 1), 64, 64, 32, 0, 65);
+}
+
 }  // namespace
 
 std::vector<VectorCase> build_vector_inputs() {
@@ -261,6 +354,8 @@ std::vector<VectorCase> build_vector_inputs() {
   weight_cases(tracks, rng, cases);
   resample_cases(rng, cases);
   propagate_cases(rng, cases);
+  class_map_cases(tracks, rng, cases);
+  box_counts_cases(tracks, rng, cases);
   return cases;
 }
 

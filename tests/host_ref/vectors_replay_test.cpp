@@ -34,7 +34,7 @@ TEST(VectorsReplay, BothFormsReproduceEveryCommittedVector) {
 }
 
 TEST(VectorsReplay, FloatOutputsAgreeWithTheFixedOnes) {
-  int rounding_ties = 0;
+  int rounding_ties = 0, recognizer_cases = 0;
   for (const VectorCase& c : read_vector_set(kVectors)) {
     if (c.kernel == "hist_uv_uyvy") {
       EXPECT_EQ(c.array("hist").bytes, c.array("hist_float").bytes) << c.name;  // identical
@@ -68,8 +68,25 @@ TEST(VectorsReplay, FloatOutputsAgreeWithTheFixedOnes) {
       const auto fixed = c.array("best_x0_y0_rho_acc").as<int32_t>();
       const auto ref = c.array("best_x0_y0_score_float").as<float>();
       EXPECT_NEAR(fixed[2] / 32768.0, ref[2], 1e-3) << c.name;
+    } else if (c.kernel == "class_map_uyvy") {
+      // identical: the float recognizer's member mask (ClassMembership), its w x h area row by row
+      const auto map = c.array("map").as<uint8_t>();
+      const int w = c.params.at("w").get<int>(), h = c.params.at("h").get<int>(), stride = c.params.at("mask_stride").get<int>();
+      std::vector<uint8_t> area;
+      for (int y = 0; y < h; ++y) area.insert(area.end(), map.begin() + y * stride, map.begin() + y * stride + w);
+      EXPECT_EQ(area, c.array("map_float").as<uint8_t>()) << c.name;
+      ++recognizer_cases;
+    } else if (c.kernel == "box_counts_rows") {
+      // identical: cv::integral's table (ClassMembership::counts), columns 0..w of rows 0..y_to
+      const auto table = c.array("counts").as<int32_t>();
+      const int w = c.params.at("w").get<int>(), rows = c.params.at("y_to").get<int>(), stride = c.params.at("counts_stride").get<int>();
+      std::vector<int32_t> sums;
+      for (int y = 0; y <= rows; ++y) sums.insert(sums.end(), table.begin() + y * stride, table.begin() + y * stride + w + 1);
+      EXPECT_EQ(sums, c.array("counts_float").as<int32_t>()) << c.name;
+      ++recognizer_cases;
     }
   }
+  EXPECT_GE(recognizer_cases, 30);  // the committed class map and box count cases were all seen
   std::printf("resampling: %d pointers where the float32 reference rounds across a boundary tie\n", rounding_ties);
 }
 
