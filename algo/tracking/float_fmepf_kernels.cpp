@@ -15,6 +15,49 @@ inline int uv_bin(const uint8_t* row, int x, int shift, int bpa) {
   return (pair[0] >> shift) * bpa + (pair[2] >> shift);
 }
 
+// One row of the sparse score map: the window's per-slot counts summed over the row's first
+// window, then slid one column at a time, rho = sum_k sqrt(W_k) sqrt(q_k) / sqrt(area) at every
+// position. SLOTS > 0 fixes the slot count at compile time (the counts stay in registers, the
+// slot loops unroll); SLOTS = 0 reads it from the row. Every form adds in the same order, so all
+// give the same floats.
+struct SparseRow {
+  const uint16_t* counts;  // per ROI column, `slots` counts of the window rows' pixels
+  int slots, nx, win_w;
+  const float* sqrt_count;
+  const float* slot_weight;
+  float inv_sqrt_area;
+};
+
+constexpr int kAnySlots = 32;  // the general form's room: FloatFmepfKernels::kMaxSparseSlots
+
+template <int SLOTS>
+void score_row(const SparseRow& r, float* map_row, int x0, int y, RoiMatchResult* best) {
+  const int slots = SLOTS > 0 ? SLOTS : r.slots;
+  int window[SLOTS > 0 ? SLOTS : kAnySlots] = {};
+  for (int x = 0; x < r.win_w; ++x)
+    for (int k = 0; k < slots; ++k) window[k] += r.counts[static_cast<size_t>(x) * slots + k];
+  for (int i = 0; i < r.nx; ++i) {
+    if (i > 0) {
+      const uint16_t* c_out = r.counts + static_cast<size_t>(i - 1) * slots;
+      const uint16_t* c_in = r.counts + static_cast<size_t>(i - 1 + r.win_w) * slots;
+      for (int k = 0; k < slots; ++k) window[k] += c_in[k] - c_out[k];
+    }
+    float s = 0.0f;
+    for (int k = 0; k < slots; ++k) s += r.sqrt_count[window[k]] * r.slot_weight[k];
+    const float score = s * r.inv_sqrt_area;
+    if (map_row) map_row[i] = score;
+    if (score > best->score) *best = {x0 + i, y, score};
+  }
+}
+
+using ScoreRow = void (*)(const SparseRow&, float*, int, int, RoiMatchResult*);
+constexpr int kUnrolledSlots = 16;  // the committed models have 6-12 (dsp_kernels/PLANS.md)
+constexpr ScoreRow kScoreRows[kUnrolledSlots] = {score_row<1>,  score_row<2>,  score_row<3>,  score_row<4>,
+                                                 score_row<5>,  score_row<6>,  score_row<7>,  score_row<8>,
+                                                 score_row<9>,  score_row<10>, score_row<11>, score_row<12>,
+                                                 score_row<13>, score_row<14>, score_row<15>, score_row<16>};
+constexpr ScoreRow score_row_any = score_row<0>;
+
 }  // namespace
 
 void FloatFmepfKernels::set_model(const float* model_prob, int bin_shift) {
@@ -101,25 +144,13 @@ RoiMatchResult FloatFmepfKernels::roi_match_sparse(const uint8_t* uyvy, int stri
   for (int y = 0; y < win_h; ++y) move_row(nullptr, slot_at + static_cast<size_t>(y) * roi_w);
   const int nx = roi_w - win_w + 1;
   const int ny = roi_h - win_h + 1;
-  int window[kMaxSparseSlots];
+  static_assert(kMaxSparseSlots <= kAnySlots, "score_row<0> holds every slot");
+  const ScoreRow score_row = slots >= 1 && slots <= kUnrolledSlots ? kScoreRows[slots - 1] : score_row_any;
   RoiMatchResult best{roi_x0, roi_y0, -1.0f};
   for (int j = 0; j < ny; ++j) {
     if (j > 0) move_row(slot_at + static_cast<size_t>(j - 1) * roi_w, slot_at + static_cast<size_t>(j - 1 + win_h) * roi_w);
-    std::fill(window, window + slots, 0);
-    for (int x = 0; x < win_w; ++x)
-      for (int k = 0; k < slots; ++k) window[k] += counts[static_cast<size_t>(x) * slots + k];
-    for (int i = 0; i < nx; ++i) {
-      if (i > 0) {
-        const uint16_t* c_out = counts + static_cast<size_t>(i - 1) * slots;
-        const uint16_t* c_in = counts + static_cast<size_t>(i - 1 + win_w) * slots;
-        for (int k = 0; k < slots; ++k) window[k] += c_in[k] - c_out[k];
-      }
-      float s = 0.0f;
-      for (int k = 0; k < slots; ++k) s += sc[window[k]] * sq[k];
-      const float score = s * inv_sqrt_area;
-      if (score_map) score_map[j * nx + i] = score;
-      if (score > best.score) best = {roi_x0 + i, roi_y0 + j, score};
-    }
+    score_row({counts, slots, nx, win_w, sc, sq, inv_sqrt_area}, score_map ? score_map + static_cast<size_t>(j) * nx : nullptr,
+              roi_x0, roi_y0 + j, &best);
   }
   return best;
 }
