@@ -3,8 +3,5 @@
 file(GLOB_RECURSE OMNINAV_ALGO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(omninav_algo STATIC ${OMNINAV_ALGO_SOURCES})
 target_include_directories(omninav_algo PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(omninav_algo PUBLIC Eigen3::Eigen opencv_core opencv_imgproc)
+target_link_libraries(omninav_algo PUBLIC omninav_tuning Eigen3::Eigen opencv_core opencv_imgproc)
 omninav_warnings(omninav_algo)
-
-# The tuning rules shared with the firmware (C99, tuning/).
-target_sources(omninav_algo PRIVATE ${PROJECT_SOURCE_DIR}/tuning/window_size_rule.c)

@@ -13,7 +13,7 @@ file(GLOB OMNINAV_FIRMWARE_HOST_HAL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 function(omninav_firmware_library name)
   add_library(${name} STATIC ${OMNINAV_FIRMWARE_APP_SOURCES} ${ARGN})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC omninav_kernels m)
+  target_link_libraries(${name} PUBLIC omninav_kernels omninav_tuning m)
   omninav_warnings(${name})
   # The sources must also build with TI CGT 7.4, which has no C99 mode: keep to declarations at
   # the top of blocks (scripts/firmware.sh checks strict C99 and C89 separately).

@@ -44,6 +44,10 @@
 #define TUNING_MIN_WINDOW_PX 12            /* ... clamped to [min, TUNING_WINDOW_PX] */
 #define TUNING_MAX_OMEGA_DEG 70.0          /* usable image area: off-axis angle limit (Fig. 9) */
 #define TUNING_IDENTITY_GATE_PX 60.0       /* a detection farther from a prediction is not that landmark */
+#define TUNING_REGATE_AFTER_FRAMES 5       /* --window auto: the identity gate widens once a landmark has
+                                              been missing this many frames, by its own size every as
+                                              many frames (a stale prediction must not hide it) ... */
+#define TUNING_MAX_GATE_FACTOR 4.0         /* ... up to this many times */
 #define TUNING_OCCLUDED_FRAMES 25          /* occluded -> lost after this many frames */
 #define TUNING_TRACK_MIN_MEMBER_SHARE 0.5  /* a valid track's window keeps >= this share of the colour-
                                               class members it held when (re)fitted */

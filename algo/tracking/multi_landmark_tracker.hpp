@@ -66,7 +66,7 @@ struct MultiLandmarkTrackerConfig {
   double max_omega_deg = TUNING_MAX_OMEGA_DEG;         // usable image area: off-axis angle limit
   double identity_gate_px = TUNING_IDENTITY_GATE_PX;      // a detection farther than this from a prediction is not that landmark
   int regate_after_frames = 0;         // > 0: ... widened once the landmark has been missing this long
-  double max_gate_factor = 4.0;        //     (identity_gate() says how); 0: the gate stays fixed
+  double max_gate_factor = TUNING_MAX_GATE_FACTOR;        //     (identity_gate() says how); 0: the gate stays fixed
   int occluded_frames = TUNING_OCCLUDED_FRAMES;            // occluded -> lost after this many frames
   double min_member_share = TUNING_TRACK_MIN_MEMBER_SHARE; // a valid track's window keeps at least this share
                                        // of the colour-class members it held when fitted (0: not checked)

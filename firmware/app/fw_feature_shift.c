@@ -1,5 +1,6 @@
 #include "firmware/app/fw_feature_shift.h"
 
+#include "firmware/app/fw_blob_moments.h"
 #include "firmware/app/fw_round.h"
 #include "tuning/omninav_tuning.h"
 
@@ -20,7 +21,7 @@ static uint32_t fw_ddr2_fill[FW_FRAME_MAX_W * FW_FRAME_MAX_H];
 static int imax(int a, int b) { return a > b ? a : b; }
 static int imin(int a, int b) { return a < b ? a : b; }
 
-static fw_rect intersect(fw_rect a, fw_rect b) {
+fw_rect fw_rect_intersect(fw_rect a, fw_rect b) {
   fw_rect r;
   const int x1 = imax(a.x, b.x), y1 = imax(a.y, b.y);
   const int x2 = imin(a.x + a.w, b.x + b.w), y2 = imin(a.y + a.h, b.y + b.h);
@@ -83,7 +84,7 @@ static void build_mask(membership *m, const hal_frame *f, const fw_color_box *bo
 
 /* Member count and centroid over a rectangle by a rescan; *cu, *cv unchanged when the count is 0. */
 static int centroid(const membership *m, fw_rect rect, double *cu, double *cv) {
-  const fw_rect r = intersect(rect, m->area);
+  const fw_rect r = fw_rect_intersect(rect, m->area);
   double sx = 0.0, sy = 0.0;
   int n = 0, x, y;
   for (y = r.y; y < r.y + r.h; ++y) {
@@ -125,7 +126,7 @@ static void bring_counts_up_to_date(membership *m) {
 }
 
 static int count(membership *m, fw_rect rect) {
-  fw_rect r = intersect(rect, m->area);
+  fw_rect r = fw_rect_intersect(rect, m->area);
   if (r.w <= 0 || r.h <= 0) return 0;
   r.x -= m->area.x;
   r.y -= m->area.y;
@@ -134,9 +135,23 @@ static int count(membership *m, fw_rect rect) {
          count_row(m, r.y)[r.x];
 }
 
+/* Length of the members of `rect` along their major axis (class_membership.cpp, major_extent). */
+static double major_extent(const membership *m, fw_rect rect) {
+  const fw_rect r = fw_rect_intersect(rect, m->area);
+  fw_blob_moments moments;
+  int x, y;
+  fw_blob_moments_clear(&moments);
+  for (y = r.y; y < r.y + r.h; ++y) {
+    const uint8_t *row = mask_row(m, y - m->area.y);
+    for (x = r.x; x < r.x + r.w; ++x)
+      if (row[x - m->area.x]) fw_blob_moments_add(&moments, x - r.x, y - r.y);
+  }
+  return fw_blob_major_extent(&moments);
+}
+
 /* Centre of the window-sized box with the most members in `region` (first in row-major order). */
 static int best_box_centre(membership *m, fw_rect region_in, int window, double *cu, double *cv) {
-  const fw_rect region = intersect(region_in, m->area);
+  const fw_rect region = fw_rect_intersect(region_in, m->area);
   int best = 0, bx = 0, by = 0, x, y;
   if (region.w < window || region.h < window) return centroid(m, region, cu, cv) > 0;
   bring_counts_up_to_date(m);
@@ -159,7 +174,7 @@ static int best_box_centre(membership *m, fw_rect region_in, int window, double 
 }
 
 static void suppress(membership *m, fw_rect rect) {
-  const fw_rect r = intersect(rect, m->area);
+  const fw_rect r = fw_rect_intersect(rect, m->area);
   int y;
   if (r.w <= 0 || r.h <= 0) return;
   for (y = r.y; y < r.y + r.h; ++y) memset(mask_row(m, y - m->area.y) + (r.x - m->area.x), 0, (size_t)r.w);
@@ -189,7 +204,7 @@ static int fill_blob(membership *m, int x, int y) {
 }
 
 static void suppress_blobs(membership *m, fw_rect rect) {
-  fw_rect r = intersect(rect, m->area);
+  fw_rect r = fw_rect_intersect(rect, m->area);
   int x, y;
   r.x -= m->area.x;
   r.y -= m->area.y;
@@ -204,33 +219,38 @@ static void suppress_blobs(membership *m, fw_rect rect) {
 
 /* ---- the search (feature_shift_recognizer.cpp) ------------------------------------------------ */
 
-int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int window_px, double centre_u,
-                            double centre_v, fw_rect area, fw_blob found[FW_RECOGNIZER_MAX_DETECTIONS]) {
+/* The recognizer's blob overflows the largest window when it fills this share of it. */
+#define OVERFLOW_FILL 0.5
+
+int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int window_px, int max_window_px,
+                            double centre_u, double centre_v, fw_rect area, fw_blob found[FW_RECOGNIZER_MAX_DETECTIONS]) {
   static membership m; /* off the stack */
   fw_rect frame_rect, image;
-  const double window = window_px;
+  const double base_window = window_px;
+  const double largest_window = max_window_px > window_px ? (double)max_window_px : base_window;
+  const int any_size = max_window_px > window_px;
   double whole_side;
   int n = 0, d, i, j;
   if (f->width < window_px || f->height < window_px) return 0;
   frame_rect.x = frame_rect.y = 0;
   frame_rect.w = f->width;
   frame_rect.h = f->height;
-  m.area = intersect(area, frame_rect);
+  m.area = fw_rect_intersect(area, frame_rect);
   image = m.area;
   if (image.w < window_px || image.h < window_px) return 0;
   build_mask(&m, f, color, TUNING_RECOGNIZER_BOX_TOLERANCE);
   whole_side = 2.0 * imax(image.w, image.h); /* covers the area from anywhere */
   for (d = 0; d < TUNING_RECOGNIZER_MAX_DETECTIONS_PER_CLASS && n < FW_RECOGNIZER_MAX_DETECTIONS; ++d) {
     double side = TUNING_RECOGNIZER_INITIAL_REGION_FRACTION * imin(f->width, f->height);
-    fw_rect region = intersect(square_at(centre_u, centre_v, side), image);
-    double cu = centre_u, cv = centre_v;
-    int accepted = 0, rejected = 0, visit;
+    fw_rect region = fw_rect_intersect(square_at(centre_u, centre_v, side), image);
+    double cu = centre_u, cv = centre_v, window = base_window;
+    int accepted = 0, rejected = 0;
     fw_blob det;
     memset(&det, 0, sizeof det);
     (void)centroid(&m, region, &cu, &cv); /* Step 1 */
-    for (visit = 1;; ++visit) {
-      double su, sv, unused_u, unused_v, fill;
-      int in_window, around;
+    for (;;) {
+      double su, sv, unused_u, unused_v, fill, judged_window;
+      int in_window, around, overflows_largest;
       for (i = 0; i < TUNING_RECOGNIZER_MEAN_SHIFT_ITERATIONS; ++i) { /* Step 2: mean shift onto the blob */
         double nu = cu, nv = cv;
         int settled;
@@ -245,18 +265,30 @@ int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int w
       in_window = centroid(&m, square_at(cu, cv, window), &su, &sv);
       around = centroid(&m, square_at(cu, cv, 2.0 * window), &unused_u, &unused_v);
       fill = in_window / (window * window);
+      /* a blob that still overflows the largest window is larger than any landmark: a patch */
+      overflows_largest = any_size && window >= largest_window && fill >= OVERFLOW_FILL;
       if (in_window >= TUNING_RECOGNIZER_MIN_BLOB_PIXELS && fill >= TUNING_RECOGNIZER_ACCEPT_FILL &&
-          in_window >= TUNING_RECOGNIZER_MIN_COMPACTNESS * around) {
+          in_window >= TUNING_RECOGNIZER_MIN_COMPACTNESS * around && !overflows_largest) {
         det.u = su;
         det.v = sv;
         det.score = fill;
         det.size_px = 2.0 * sqrt(in_window / 3.14159265358979323846);
+        det.window_px = (int)fw_round_half_away(window);
+        det.members = around;
+        det.extent_px = major_extent(&m, square_at(cu, cv, 2.0 * window));
         accepted = 1;
         break;
       }
+      if (window < largest_window && in_window >= TUNING_RECOGNIZER_MIN_BLOB_PIXELS) {
+        /* the blob overflows the window: measure it wider */
+        window = 2.0 * window < largest_window ? 2.0 * window : largest_window;
+        continue;
+      }
+      judged_window = window; /* the widest window the candidate was judged in */
+      window = base_window;
       if (same_rect(region, image)) { /* searched everywhere: clutter; set it aside, try the next */
         if (++rejected > TUNING_RECOGNIZER_MAX_REJECTIONS) break;
-        suppress_blobs(&m, square_at(cu, cv, window));
+        suppress_blobs(&m, square_at(cu, cv, judged_window));
         if (!best_box_centre(&m, region, window_px, &cu, &cv)) break;
         continue;
       }
@@ -272,7 +304,7 @@ int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int w
         const double scale =
             TUNING_RECOGNIZER_MAX_SCALE - (TUNING_RECOGNIZER_MAX_SCALE - TUNING_RECOGNIZER_MIN_SCALE) * level;
         side *= scale;
-        region = side >= whole_side ? image : intersect(square_at(cu, cv, side), image);
+        region = side >= whole_side ? image : fw_rect_intersect(square_at(cu, cv, side), image);
         (void)best_box_centre(&m, region, window_px, &cu, &cv);
       }
     }

@@ -25,16 +25,27 @@ typedef struct fw_rect {
   int x, y, w, h;
 } fw_rect;
 
+/* a & b (cv::Rect's &): all zero when they do not overlap. */
+fw_rect fw_rect_intersect(fw_rect a, fw_rect b);
+
 typedef struct fw_blob {
-  double u, v;    /* sub-pixel: member centroid in the window */
-  double score;   /* member share of the window, 0..1 */
-  double size_px; /* equivalent disc diameter 2 sqrt(members / pi) */
+  double u, v;      /* sub-pixel: member centroid in the window */
+  double score;     /* member share of the window, 0..1 */
+  double size_px;   /* equivalent disc diameter 2 sqrt(members / pi) */
+  int window_px;    /* the target window it was accepted in */
+  int members;      /* member pixels of twice that window: the blob's */
+  double extent_px; /* the blob's length along its major axis (fw_blob_moments.h) */
 } fw_blob;
 
 /* Every blob of colour class `color` found in `area` (clipped to the frame), best score first,
- * starting Step 1 at (centre_u, centre_v); window_px the target window side. Returns the count. */
-int fw_feature_shift_detect(const hal_frame *frame, const fw_color_box *color, int window_px, double centre_u,
-                            double centre_v, fw_rect area, fw_blob found[FW_RECOGNIZER_MAX_DETECTIONS]);
+ * starting Step 1 at (centre_u, centre_v); window_px the target window side. max_window_px >
+ * window_px: landmarks of any apparent size (the reference's RecognizerConfig::max_window_px) -
+ * Step 2 doubles the window, up to this side, while a candidate with enough members is not
+ * compact, and a blob that still fills half of the largest window is a large patch. Returns the
+ * count. */
+int fw_feature_shift_detect(const hal_frame *frame, const fw_color_box *color, int window_px, int max_window_px,
+                            double centre_u, double centre_v, fw_rect area,
+                            fw_blob found[FW_RECOGNIZER_MAX_DETECTIONS]);
 
 #ifdef __cplusplus
 }

@@ -41,7 +41,10 @@
 extern "C" {
 #endif
 
-/* The largest tracked window side (the window's area must fit the kernels' square-root table). */
+/* The largest tracked window side (the window's area must fit the kernels' square-root table,
+ * ROI_MATCH_MAX_WINDOW_PIXELS). --window auto fits sides up to FW_AUTO_WINDOW_MAX (80) to the
+ * largest blobs; the frame loop tracks those with this side (the fixed engine falls back to its
+ * float kernels there instead: reports/firmware.md, size_sweep). */
 #define FW_FMEPF_MAX_WINDOW 63
 /* roi_match score-map entries held at once (int16, 16 KB of L2): a larger ROI is matched in bands. */
 #define FW_SCORE_MAP_POSITIONS 8192

@@ -1,5 +1,6 @@
 #include "firmware/app/fw_frame_loop.h"
 
+#include "firmware/app/fw_class_window.h"
 #include "firmware/app/fw_fmepf.h"
 #include "firmware/app/fw_ml.h"
 #include "firmware/app/fw_platform.h"
@@ -7,6 +8,7 @@
 #include "firmware/app/fw_feature_shift.h"
 #include "firmware/hal/hal.h"
 #include "tuning/omninav_tuning.h"
+#include "tuning/window_size_rule.h"
 
 #include <math.h>
 #include <string.h>
@@ -21,7 +23,9 @@ typedef struct fw_landmark_state {
   uint8_t seen;     /* centre holds a real last position */
   uint8_t started;  /* recognition started the track in this frame */
   int frames_missing;
-  double u, v, score;
+  double u, v, score;   /* u, v in the colour image (the geometric one + chroma_delay_px) */
+  int window_px;        /* the tracked window's side (0 before the first acquisition) */
+  int members_at_fit;   /* class members in the window when the track was (re)started or refitted */
   uint32_t noise_state; /* its tracker's propagation noise: it lives as long as the landmark's
                            tracker in the reference (one FMEPF per landmark, re-initialised) */
   int noise_started;
@@ -86,13 +90,48 @@ fw_track_view fw_landmark_view(unsigned landmark) {
   view.matched = view.status == FW_TRACK_TRACKING;
   view.started_this_frame = fw_states[landmark].started;
   view.landmark = landmark;
-  view.u_px = fw_states[landmark].u;
+  view.u_px = fw_states[landmark].u - (fw_states[landmark].seen ? fw_config.camera.chroma_delay_px : 0.0);
   view.v_px = fw_states[landmark].v;
   view.score = fw_states[landmark].score;
   return view;
 }
 
 static int has_track(unsigned l) { return fw_states[l].slot != FW_NO_SLOT; }
+
+/* ---- window sizing and identity gates (multi_landmark_tracker.cpp) ---------------------------- */
+
+typedef char fw_auto_window_fits_the_limit[TUNING_WINDOW_MAX_PX <= FW_AUTO_WINDOW_MAX ? 1 : -1];
+
+static int auto_window(void) { return fw_config.tuning.auto_window != 0; }
+
+/* How near two blobs of one colour may be before they count as one: the tracked window's side. */
+static int span(unsigned l) {
+  const int fixed = fw_config.tuning.roi_px;
+  return auto_window() && fw_states[l].window_px > fixed ? fw_states[l].window_px : fixed;
+}
+
+/* The identity gate; with auto_window it widens for a landmark missing a while (a prediction
+ * extrapolated from an off fix drifts away from the landmark): from TUNING_REGATE_AFTER_FRAMES
+ * missing frames on, by its own size every TUNING_REGATE_AFTER_FRAMES, to TUNING_MAX_GATE_FACTOR
+ * times (multi_landmark_tracker.cpp, identity_gate). */
+static double identity_gate(unsigned l) {
+  int late;
+  double factor;
+  if (!auto_window()) return TUNING_IDENTITY_GATE_PX;
+  late = fw_states[l].frames_missing - TUNING_REGATE_AFTER_FRAMES;
+  factor = 1.0 + (double)(late > 0 ? late : 0) / TUNING_REGATE_AFTER_FRAMES;
+  return TUNING_IDENTITY_GATE_PX * (factor < TUNING_MAX_GATE_FACTOR ? factor : TUNING_MAX_GATE_FACTOR);
+}
+
+/* The FMEPF's window for a fitted side: the side, up to the kernels' largest window (fw_fmepf.h;
+ * the fitted side itself still sizes the colour-class tests and the identity span). */
+static double tracker_side(int side) { return side < FW_FMEPF_MAX_WINDOW ? side : FW_FMEPF_MAX_WINDOW; }
+
+static const fw_color_box *colour_of(unsigned l) { return &fw_config.colors[fw_config.landmarks[l].color]; }
+
+static int members_in_window(unsigned l, const hal_frame *frame, double u, double v) {
+  return fw_class_count(frame, colour_of(l), fw_class_window_at(u, v, fw_states[l].window_px));
+}
 
 static void drop_track(unsigned l) {
   if (!has_track(l)) return;
@@ -121,9 +160,11 @@ static void predict(uint32_t frame_index) {
   p.y = fw_last_fix.y + fw_velocity.y * frames;
   p.theta = fw_ml_wrap(fw_last_fix.theta + fw_velocity.theta * frames);
   fw_predicted.any = 1;
-  for (l = 0; l < fw_config.landmark_count; ++l)
+  for (l = 0; l < fw_config.landmark_count; ++l) {
     fw_predicted.listed[l] =
         fw_ml_project(&fw_config.camera, &p, &fw_config.landmarks[l], &fw_predicted.u[l], &fw_predicted.v[l]);
+    fw_predicted.u[l] += fw_config.camera.chroma_delay_px; /* into the colour image the trackers see */
+  }
 }
 
 static int predicted(unsigned l) { return fw_predicted.any && fw_predicted.listed[l]; }
@@ -133,6 +174,34 @@ static double distance(double u0, double v0, double u1, double v1) {
 }
 
 /* ---- tracking (multi_landmark_tracker.cpp, update_tracks) -------------------------------------- */
+
+/* auto_window: a window that has lost most of the class members it held when it was fitted follows
+ * something else, whatever the tracker's own score says (multi_landmark_tracker.cpp,
+ * holds_its_colour: purple and grey share a UV bin). */
+static int holds_its_colour(unsigned l, const hal_frame *frame, double u, double v) {
+  return members_in_window(l, frame, u, v) >= TUNING_TRACK_MIN_MEMBER_SHARE * fw_states[l].members_at_fit;
+}
+
+/* The FMEPF (re)started on the landmark's window (fw_states[l].window_px) at (u, v): Step 1. */
+static int init_tracker(unsigned l, unsigned k, const hal_frame *frame, double u, double v) {
+  const double side = tracker_side(fw_states[l].window_px);
+  return fw_fmepf_init(&fw_trackers[k], frame, u, v, side, side, fw_config.tuning.particles, TUNING_MIN_SCORE,
+                       (uint64_t)fw_config.tuning.seed + l);
+}
+
+/* auto_window: the window refitted once the blob's extent asks for a side more than
+ * TUNING_WINDOW_REFIT_PERCENT away from the current one (multi_landmark_tracker.cpp, refit_window). */
+static void refit_window(unsigned l, const hal_frame *frame) {
+  fw_landmark_state *s = &fw_states[l];
+  const int side = s->window_px;
+  const int fitted = fw_class_fitted_side(frame, colour_of(l), side, s->u, s->v);
+  const int change = fitted > side ? fitted - side : side - fitted;
+  if (change * 100 <= TUNING_WINDOW_REFIT_PERCENT * side) return;
+  s->window_px = fitted;
+  (void)init_tracker(l, s->slot, frame, s->u, s->v); /* fits: the side is within the frame's */
+  s->noise_state = fw_trackers[s->slot].noise_state;
+  s->members_at_fit = members_in_window(l, frame, s->u, s->v);
+}
 
 static void update_tracks(const hal_frame *frame) {
   unsigned l;
@@ -150,14 +219,17 @@ static void update_tracks(const hal_frame *frame) {
       s->status = FW_TRACK_OUTSIDE;
       s->u = r.cx;
       s->v = r.cy;
-    } else if (!r.valid) {
+    } else if (!r.valid || (auto_window() && !holds_its_colour(l, frame, r.cx, r.cy))) {
       drop_track(l); /* covered or lost: back to recognition (sec. 5.3, 6.3) */
       s->status = FW_TRACK_OCCLUDED;
     } else {
       s->status = FW_TRACK_TRACKING;
       s->u = r.cx;
       s->v = r.cy;
+      /* auto_window: the centre is the class members' mean-shifted centroid (the recognizer's measure) */
+      if (auto_window()) fw_class_centroid(frame, colour_of(l), s->window_px, &s->u, &s->v);
       s->frames_missing = 0;
+      if (auto_window()) refit_window(l, frame);
     }
   }
 }
@@ -176,7 +248,8 @@ static void resolve_identity_conflicts(void) {
       unsigned loser;
       if (a == b || !has_track(a) || !has_track(b) || fw_config.landmarks[a].color != fw_config.landmarks[b].color)
         continue;
-      if (distance(fw_states[a].u, fw_states[a].v, fw_states[b].u, fw_states[b].v) >= fw_config.tuning.roi_px) continue;
+      if (distance(fw_states[a].u, fw_states[a].v, fw_states[b].u, fw_states[b].v) >= (span(a) > span(b) ? span(a) : span(b)))
+        continue;
       loser = misfit(a) > misfit(b) ? a : b;
       drop_track(loser);
       fw_states[loser].status = FW_TRACK_LOST;
@@ -188,20 +261,21 @@ static void resolve_identity_conflicts(void) {
 /* Detections of one colour this frame (fw_feature_shift.h), best score first. */
 #define FW_MAX_FOUND FW_RECOGNIZER_MAX_DETECTIONS
 typedef struct fw_found {
-  double u, v, score, side;
-  int used;
+  double u, v, score;
+  int side, used;
 } fw_found;
 static fw_found fw_found_list[FW_MAX_FOUND];
 static fw_blob fw_blobs[FW_RECOGNIZER_MAX_DETECTIONS];
 
 /* The tracker's window: TUNING_WINDOW_PER_BLOB_SIZE x the blob's diameter, within
  * [TUNING_MIN_WINDOW_PX, tuning.roi_px] (multi_landmark_tracker.cpp, start). */
-static double window_side(double size_px) {
-  double side = TUNING_WINDOW_PER_BLOB_SIZE * size_px;
-  side = (double)fw_round_half_away(side); /* std::round */
+static int window_side(const fw_blob *b) {
+  long side;
+  if (auto_window()) return tuning_window_side(fw_round_half_away(b->extent_px)); /* tuning/window_size_rule.h */
+  side = fw_round_half_away(TUNING_WINDOW_PER_BLOB_SIZE * b->size_px); /* std::round */
   if (side < TUNING_MIN_WINDOW_PX) side = TUNING_MIN_WINDOW_PX;
   if (side > fw_config.tuning.roi_px) side = fw_config.tuning.roi_px;
-  return side;
+  return (int)side;
 }
 
 static int start_track(unsigned l, const hal_frame *frame, const fw_found *d) {
@@ -212,9 +286,9 @@ static int start_track(unsigned l, const hal_frame *frame, const fw_found *d) {
   if (k == FW_MAX_TRACKS) return 0; /* every tracker busy: FW_MAX_TRACKS landmarks at once */
   fw_trackers[k].noise_state = s->noise_state;
   fw_trackers[k].has_kernels = s->noise_started;
-  if (!fw_fmepf_init(&fw_trackers[k], frame, d->u, d->v, d->side, d->side, fw_config.tuning.particles,
-                     TUNING_MIN_SCORE, (uint64_t)fw_config.tuning.seed + l))
-    return 0;
+  s->window_px = d->side;
+  if (!init_tracker(l, k, frame, d->u, d->v)) return 0;
+  s->members_at_fit = members_in_window(l, frame, d->u, d->v);
   s->noise_state = fw_trackers[k].noise_state;
   s->noise_started = fw_trackers[k].has_kernels;
   fw_tracker_used[k] = 1;
@@ -243,12 +317,12 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
   }
   if (waiting == 0) return;
   if (all_predicted) { /* only the waiting landmarks' gates need searching (Fig. 9: map-aided) */
-    const int reach = (int)ceil(TUNING_IDENTITY_GATE_PX) + fw_config.tuning.roi_px;
     for (l = 0; l < fw_config.landmark_count; ++l) {
       fw_rect gate;
-      int finite;
+      int finite, reach;
       if (fw_config.landmarks[l].color != colour || has_track(l)) continue;
       if (fw_states[l].status == FW_TRACK_OUTSIDE && fw_predicted.any) continue;
+      reach = (int)ceil(identity_gate(l)) + span(l);
       gate.x = (int)fw_floor_pow2(fw_predicted.u[l], 0, &finite) - reach; /* predicted: finite */
       gate.y = (int)fw_floor_pow2(fw_predicted.v[l], 0, &finite) - reach;
       gate.w = gate.h = 2 * reach + 1;
@@ -270,13 +344,15 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
     area.w = frame->width;
     area.h = frame->height;
   }
-  n = (unsigned)fw_feature_shift_detect(frame, &fw_config.colors[colour], fw_config.tuning.roi_px, cu, cv, area,
-                                        fw_blobs);
+  /* auto_window: from TUNING_WINDOW_START_PX, doubled while a blob overflows it (window_size_rule.h) */
+  n = (unsigned)fw_feature_shift_detect(frame, &fw_config.colors[colour],
+                                        auto_window() ? TUNING_WINDOW_START_PX : fw_config.tuning.roi_px,
+                                        auto_window() ? TUNING_WINDOW_MAX_PX : 0, cu, cv, area, fw_blobs);
   for (k = 0; k < n; ++k) {
     fw_found_list[k].u = fw_blobs[k].u;
     fw_found_list[k].v = fw_blobs[k].v;
     fw_found_list[k].score = fw_blobs[k].score;
-    fw_found_list[k].side = window_side(fw_blobs[k].size_px);
+    fw_found_list[k].side = window_side(&fw_blobs[k]);
     fw_found_list[k].used = 0;
   }
   /* not usable, or a blob this colour's tracks already follow */
@@ -284,19 +360,21 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
     int drop = !fw_ml_usable_pixel(&fw_config.camera, fw_found_list[k].u, fw_found_list[k].v);
     for (l = 0; l < fw_config.landmark_count && !drop; ++l)
       drop = fw_config.landmarks[l].color == colour && has_track(l) &&
-             distance(fw_states[l].u, fw_states[l].v, fw_found_list[k].u, fw_found_list[k].v) < fw_config.tuning.roi_px;
+             distance(fw_states[l].u, fw_states[l].v, fw_found_list[k].u, fw_found_list[k].v) < span(l);
     fw_found_list[k].used = drop;
   }
   /* 1. map-aided identity: nearest (prediction, detection) pairs first, within the gate */
   for (;;) {
-    double best = TUNING_IDENTITY_GATE_PX;
+    double best = HUGE_VAL;
     unsigned best_l = FW_MAX_LANDMARKS, best_k = 0;
     for (l = 0; l < fw_config.landmark_count; ++l) {
+      double gate;
       if (fw_config.landmarks[l].color != colour || has_track(l) || !predicted(l)) continue;
       if (fw_states[l].status == FW_TRACK_OUTSIDE) continue;
+      gate = identity_gate(l);
       for (k = 0; k < n; ++k) {
         const double d = distance(fw_found_list[k].u, fw_found_list[k].v, fw_predicted.u[l], fw_predicted.v[l]);
-        if (!fw_found_list[k].used && d <= best) {
+        if (!fw_found_list[k].used && d <= gate && d < best) {
           best = d;
           best_l = l;
           best_k = k;
@@ -386,7 +464,7 @@ static void localize(const hal_frame *frame) {
   for (l = 0; l < fw_config.landmark_count; ++l) {
     if (fw_states[l].status != FW_TRACK_TRACKING) continue;
     all[n_all].landmark = (uint8_t)l;
-    all[n_all].u = fw_states[l].u;
+    all[n_all].u = fw_states[l].u - fw_config.camera.chroma_delay_px; /* the geometric image */
     all[n_all].v = fw_states[l].v;
     if (!predicted(l) ||
         distance(fw_predicted.u[l], fw_predicted.v[l], fw_states[l].u, fw_states[l].v) <= TUNING_PREDICTION_GATE_PX)

@@ -14,6 +14,15 @@
  *      or without a prediction to the landmark seen nearest it; up to FW_MAX_TRACKS at once
  *   5. the pair in use (travel order, Fig. 16) and the pose: ML over every tracked landmark that
  *      its prediction does not reject (fw_ml.h)
+ * With tuning.auto_window (the default, the reference's --window auto): recognition starts with a
+ * TUNING_WINDOW_START_PX window and doubles it while a blob overflows it (fw_feature_shift.h); a
+ * track starts with the side tuning/window_size_rule.h fits to the blob's extent and is refitted
+ * when the blob's extent asks for a side more than TUNING_WINDOW_REFIT_PERCENT away; a valid track
+ * keeps >= TUNING_TRACK_MIN_MEMBER_SHARE of the class members it held when fitted and its centre
+ * is their mean-shifted centroid (fw_class_window.h); identity gates widen for a landmark missing
+ * more than TUNING_REGATE_AFTER_FRAMES frames. Tracks are kept in the colour image, which lags
+ * the geometric one by camera.chroma_delay_px: predictions move into it, reported and localized
+ * centres out of it.
  *   6. encode the pose frame (pose_frame.h) and send it on the UART (HAL)
  * All state is static (no allocation); fw_init resets it. Not re-entrant: one firmware per
  * process, as on the chip. */

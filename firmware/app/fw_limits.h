@@ -26,6 +26,11 @@
 #define FW_ROI_MIN 8
 #define FW_ROI_MAX 32
 
+/* --window auto (tuning/window_size_rule.h): the largest window side the rule fits to a blob. The
+ * FMEPF tracks at most FW_FMEPF_MAX_WINDOW of it (fw_fmepf.h: its kernels' square-root table); the
+ * colour-class tests and identity spans use the whole side, read in the DDR2 frame. */
+#define FW_AUTO_WINDOW_MAX 80
+
 /* The L2 buffer the FMEPF's ROI is copied into by EDMA (a larger ROI is read in DDR2):
  * 96 x 96 pixels = 192 bytes per row (a multiple of 8), 18 KB; also the smallest frame. */
 #define FW_SEARCH_W 96

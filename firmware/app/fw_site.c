@@ -7,6 +7,7 @@
 void fw_tracker_tuning_default(fw_tracker_tuning *t) {
   t->particles = TUNING_PARTICLES; /* paper sec. 6.3 */
   t->roi_px = TUNING_WINDOW_PX;
+  t->auto_window = 1; /* as the reference's default --window auto */
   t->seed = 1u; /* as the reference's default --seed */
 }
 
@@ -53,6 +54,7 @@ void fw_site_paper(fw_site *s) {
   s->pairs[0][1] = 1;
   fw_tracker_tuning_default(&s->tuning);
   s->tuning.roi_px = 30; /* sec. 6.3: 30 x 30 at 720 x 576 (its landmarks are larger than the renderer's) */
+  s->tuning.auto_window = 0; /* the paper's fixed 30 x 30 */
 }
 
 int fw_site_check(const fw_site *s) {
@@ -61,7 +63,7 @@ int fw_site_check(const fw_site *s) {
   if (c->width < FW_SEARCH_W || c->height < FW_SEARCH_H || c->width > FW_FRAME_MAX_W ||
       c->height > FW_FRAME_MAX_H || (c->width & 1u) || !(c->k_px_per_deg > 0.0) ||
       !(c->aspect > 0.0) || !(c->lens_height_m >= 0.0) || !(c->max_off_axis_deg > 0.0) ||
-      !(c->max_off_axis_deg < 90.0))
+      !(c->max_off_axis_deg < 90.0) || !(c->chroma_delay_px > -16.0 && c->chroma_delay_px < 16.0))
     return FW_SITE_BAD_CAMERA;
   if (s->landmark_count > FW_MAX_LANDMARKS || s->color_count > FW_MAX_COLORS ||
       s->pair_count > FW_MAX_PAIRS || s->tuning.particles > FW_MAX_PARTICLES)
@@ -81,7 +83,7 @@ int fw_site_check(const fw_site *s) {
   }
   if (s->tuning.roi_px < FW_ROI_MIN || s->tuning.roi_px > FW_ROI_MAX || (s->tuning.roi_px & 1u))
     return FW_SITE_BAD_TUNING;
-  if (s->tuning.particles < 4 || s->tuning.seed == 0) return FW_SITE_BAD_TUNING;
+  if (s->tuning.particles < 4 || s->tuning.seed == 0 || s->tuning.auto_window > 1) return FW_SITE_BAD_TUNING;
   return FW_SITE_OK;
 }
 

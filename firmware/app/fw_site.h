@@ -23,6 +23,9 @@ typedef struct fw_camera {
   double lens_height_m;    /* paper sec. 6.4: 0.87 */
   double max_off_axis_deg; /* a landmark farther off axis is outside the usable area (Fig. 9) */
   double fov_deg;          /* the lens's field of view (185); 0: not limiting, the sensor is */
+  double chroma_delay_px;  /* the video chain's colour lag (camera.yaml chroma_delay_px): the colour
+                              image is this many pixels right of the luma image; tracks are found in
+                              the colour image and reported in the geometric one */
 } fw_camera;
 
 typedef struct fw_color_box {
@@ -40,7 +43,12 @@ typedef struct fw_landmark {
 typedef struct fw_tracker_tuning {
   uint16_t particles; /* per landmark, 4..FW_MAX_PARTICLES (paper: 100) */
   uint16_t roi_px;    /* the largest tracked window side, even, FW_ROI_MIN..FW_ROI_MAX (the
-                         reference's --window; a blob's window follows its size below it) */
+                         reference's --window; a blob's window follows its size below it); with
+                         auto_window the side identity tests use at least (the reference's
+                         window_px, TUNING_WINDOW_PX) */
+  uint8_t auto_window; /* 1 (the default, the reference's --window auto): each track's window
+                          fitted to its blob by tuning/window_size_rule.h and refitted as the blob
+                          grows or shrinks, the colour-class tests on every track (fw_frame_loop.h) */
   uint32_t seed;      /* the trackers' seed (landmark i's tracker: seed + i), never 0 */
 } fw_tracker_tuning;
 

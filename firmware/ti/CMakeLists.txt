@@ -8,6 +8,8 @@ project(omninav_dm6437 C)
 get_filename_component(OMNINAV_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 
 set(OMNINAV_DM6437_SOURCES
+  firmware/app/fw_blob_moments.c
+  firmware/app/fw_class_window.c
   firmware/app/fw_dma.c
   firmware/app/fw_feature_shift.c
   firmware/app/fw_fmepf.c
@@ -18,6 +20,7 @@ set(OMNINAV_DM6437_SOURCES
   firmware/app/pose_frame.c
   firmware/hal/dm6437/hal_dm6437.c
   firmware/hal/dm6437/main.c
+  tuning/window_size_rule.c
   dsp_kernels/fmepf/bhattacharyya.c
   dsp_kernels/fmepf/bhattacharyya_cn.c
   dsp_kernels/fmepf/fmepf_model.c

@@ -59,6 +59,7 @@ struct BudgetOptions {
   // Firmware in the loop.
   std::string input, camera, map;
   int window_px = 16;        // as `omninav run` (the paper's 30 for its landmarks)
+  bool window_given = false; // --window N: that fixed side; without it --window auto, as `omninav run`
   bool frames_given = false;  // --frames with --input: at most this many (default: all)
   std::string core = "analytic";  // or "iss": the firmware's C64x+ ELF on the instruction-set simulator
   unsigned iss_clock_ratio = 1;    // --core iss: issue cycles per 594 MHz tick
@@ -183,6 +184,7 @@ void run_firmware_budget_command(const BudgetOptions& o) {
   FirmwareRunOptions options;
   options.particles = static_cast<int>(o.particles);
   options.window_px = o.window_px;
+  options.auto_window = !o.window_given;
   options.seed = o.seed;
   const fw_site site = firmware_site(*in.camera, in.map, options);
   const fs::path sim = simulator_path();
@@ -287,7 +289,8 @@ void add_budget(CLI::App& app) {
   app.add_option("--input", o->input, "firmware in the loop: rendered folder, raw .uyvy file, video or image files");
   app.add_option("--camera", o->camera, "camera YAML (default: the rendered folder's camera.yaml)");
   app.add_option("--map", o->map, "landmark map YAML (default: the rendered folder's map.yaml)");
-  app.add_option("--window", o->window_px, "with --input: the firmware's tracked window side (the paper: 30)")
+  app.add_option("--window", o->window_px, "with --input: a fixed tracked window side (the paper: 30); without it the firmware fits each "
+                 "track's window to its blob (--window auto, as run)")
       ->capture_default_str();
   app.add_option("--core", o->core,
                  "with --input: the firmware's host build on the analytic core (cycle model), or its C64x+ ELF "
@@ -307,6 +310,7 @@ void add_budget(CLI::App& app) {
   app.add_flag("--force", o->force, "overwrite existing outputs");
   app.callback([o, &app] {
     o->frames_given = app.count("--frames") > 0;
+    o->window_given = app.count("--window") > 0;
     if (!o->input.empty() && (app.count("--landmarks") || app.count("--sweep")))
       throw UserError("--landmarks and --sweep are the synthetic frame loop's; with --input the firmware tracks its pairs");
     if (o->input.empty() && (app.count("--camera") || app.count("--map") || app.count("--window") || app.count("--core")))

@@ -43,13 +43,11 @@ void add_run(CLI::App& app) {
   app.add_option("--tracker", o->tracker, "fmepf, pf, csrt, kcf, mosse or camshift")->capture_default_str();
   app.add_option("--particles", o->particles, "particles per landmark (pf, fmepf)")->capture_default_str();
   auto window = std::make_shared<std::string>("auto");
-  CLI::Option* window_option =
-      app.add_option("--window", *window,
-                     "auto: each track's window fitted to its landmark's blob and refitted as the blob's image grows "
-                     "or shrinks (landmarks of any apparent size), or a fixed side in pixels (the paper: 30 for its "
-                     "landmarks). --engine firmware has no auto yet: its default is " +
-                         std::to_string(o->window_px))
-          ->capture_default_str();
+  app.add_option("--window", *window,
+                 "auto: each track's window fitted to its landmark's blob and refitted as the blob's image grows "
+                 "or shrinks (landmarks of any apparent size; every engine), or a fixed side in pixels (the paper: "
+                 "30 for its landmarks; --engine firmware: even, 8 to 32)")
+      ->capture_default_str();
   app.add_option("--seed", o->seed, "random seed: same input and seed give the same poses.csv")->capture_default_str();
   app.add_option("--engine", o->engine, "float (reference), fixed (the C64x+ fixed-point kernels) or firmware (the DM6437 firmware's host build, uart.bin kept)")->capture_default_str();
   app.add_option("--method", o->method, "localization: ml (all usable landmarks), closed or paper (the pair)")
@@ -59,9 +57,8 @@ void add_run(CLI::App& app) {
   app.add_flag("--overlay", o->overlay, "also write overlay.avi (MJPG)");
   app.add_flag("--force", o->force, "overwrite outputs that already exist");
   app.add_flag_callback("--no-progress", [o] { o->progress = false; }, "no progress lines on stderr");
-  app.callback([o, window, window_option] {
+  app.callback([o, window] {
     set_window(*window, *o);
-    o->window_given = window_option->count() > 0;
     print_summary(*o, run_navigator(*o));
   });
 }

@@ -68,7 +68,6 @@ fw_site firmware_site(const CameraModel& camera, const LandmarkMap& map, const F
   if (!eq) throw UserError("camera: the firmware implements the equidistant model (r = k omega) only");
   const EquidistantParams& p = eq->params();
   if (!p.tilt.is_zero()) throw UserError("camera: the firmware has no mount tilt (tilt_deg must be [0, 0])");
-  if (p.chroma_delay_px != 0.0) throw UserError("camera: the firmware has no chroma delay correction (chroma_delay_px must be 0)");
   fw_site site;
   std::memset(&site, 0, sizeof site);
   site.camera.width = static_cast<uint16_t>(std::clamp(p.width, 0, 65535));
@@ -82,6 +81,7 @@ fw_site firmware_site(const CameraModel& camera, const LandmarkMap& map, const F
   // The usable area (Fig. 9), the reference's (multi_landmark_tracker.hpp), inside the lens.
   site.camera.max_off_axis_deg = std::min(TUNING_MAX_OMEGA_DEG, p.fov_deg / 2.0 - 1.0);
   site.camera.fov_deg = p.fov_deg;
+  site.camera.chroma_delay_px = p.chroma_delay_px;
 
   if (map.colors.size() > FW_MAX_COLORS || map.landmarks.size() > FW_MAX_LANDMARKS ||
       map.pairs.size() > FW_MAX_PAIRS)
@@ -116,6 +116,7 @@ fw_site firmware_site(const CameraModel& camera, const LandmarkMap& map, const F
     throw UserError("--window: the firmware tracks an even " + std::to_string(FW_ROI_MIN) + " to " +
                     std::to_string(FW_ROI_MAX) + " px window");
   site.tuning.roi_px = static_cast<uint16_t>(options.window_px);
+  site.tuning.auto_window = options.auto_window ? 1 : 0;
   site.tuning.seed = options.seed ? options.seed : 1u;
   const int problem = fw_site_check(&site);
   if (problem != FW_SITE_OK) throw UserError(std::string("firmware: ") + fw_site_problem_name(problem));

@@ -23,6 +23,8 @@ struct FirmwareRunOptions {
   int window_px = 16;       // tracked region side, even, FW_ROI_MIN..FW_ROI_MAX (the paper's DSP
                             // test: 30 at 720x576; 16 suits the rendered scenes' ~10 px landmarks,
                             // as `omninav run --window`)
+  bool auto_window = true;  // --window auto (the default): windows fitted to each blob and refitted
+                            // (tuning/window_size_rule.h); window_px is then the identity span's floor
   uint32_t seed = 1;        // 0 is replaced by 1 (xorshift32 needs a non-zero state)
   int max_frames = 0;       // 0 = the whole source
   bool force = false;       // overwrite uart.bin / poses.csv in out_dir

@@ -67,8 +67,6 @@ void check_options(const RunOptions& o) {
   }
   if (o.engine != "float" && o.engine != "fixed" && o.engine != "firmware")
     throw UserError("--engine '" + o.engine + "': expected float, fixed or firmware");
-  if (o.engine == "firmware" && o.auto_window && o.window_given)
-    throw UserError("--window auto is not in the firmware yet: give --engine firmware a side in pixels");
   if (o.engine == "firmware" && o.tracker != "fmepf")  // the firmware runs FMEPF on the DSP kernels only
     throw UserError("--engine firmware runs the firmware's own FMEPF, not --tracker " + o.tracker);
   if (o.engine == "fixed" && o.tracker != "fmepf" && o.tracker != "pf")  // the OpenCV trackers have no kernels
@@ -121,7 +119,7 @@ NavigatorConfig navigator_config(const RunOptions& o, const std::shared_ptr<Fixe
     config.tracking.tracker.kernels = fixed_fmepf_kernels_factory(FixedKernelForm::kIntrinsic, fixed_stats);
   config.tracking.window_px = o.window_px;
   config.tracking.auto_window = o.auto_window;
-  if (o.auto_window) config.tracking.regate_after_frames = 5;  // a stale prediction must not hide a landmark
+  if (o.auto_window) config.tracking.regate_after_frames = TUNING_REGATE_AFTER_FRAMES;  // a stale prediction must not hide a landmark
   // --window N keeps the tracker of issue 10 that the firmware ports exactly; auto adds the
   // colour-class tests (multi_landmark_tracker.hpp)
   config.tracking.class_centroid = o.auto_window;
@@ -167,6 +165,7 @@ nlohmann::json run_firmware_engine(const RunOptions& o, Inputs& in, const std::s
   FirmwareRunOptions options;
   options.particles = o.particles;
   options.window_px = o.window_px;
+  options.auto_window = o.auto_window;
   options.seed = static_cast<uint32_t>(o.seed);
   options.max_frames = o.max_frames ? *o.max_frames : 0;
   options.force = o.force;
@@ -196,9 +195,6 @@ nlohmann::json run_firmware_engine(const RunOptions& o, Inputs& in, const std::s
 
 nlohmann::json run_navigator(const RunOptions& given) {
   RunOptions o = given;
-  // The firmware has no auto window yet: its default is its fixed side (check_options refuses an
-  // explicit --window auto)
-  if (o.engine == "firmware" && !o.window_given) o.auto_window = false;
   baselines::register_baseline_trackers();
   check_options(o);
   Inputs in = open_inputs(o);

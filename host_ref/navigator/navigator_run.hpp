@@ -23,10 +23,8 @@ struct RunOptions {
   int window_px = NavigatorConfig::kDefaultWindowPx;  // --window N: tracked window side
   bool auto_window = true;   // --window auto (the default): windows fitted to each landmark's blob
                              // (tuning/window_size_rule.h), identity gates that widen for a landmark missing a
-                             // while, and the colour-class tests of multi_landmark_tracker.hpp. The firmware
-                             // (--engine firmware) does not follow yet: without an explicit --window it runs
-                             // window_px
-  bool window_given = false; // --window was on the command line
+                             // while, and the colour-class tests of multi_landmark_tracker.hpp (the firmware
+                             // the same: firmware/app/fw_frame_loop.c)
   unsigned long long seed = 1;
   std::string engine = "float";
   std::string method = "ml";

@@ -80,10 +80,16 @@ def main():
                                    poses["firmware"][k][1] - poses["fixed"][k][1]) for k in both]
         dth = [abs(wrap_deg(poses["firmware"][k][2] - poses["fixed"][k][2])) for k in both]
         over = sum(1 for p, t in zip(dpos, dth) if p > 1.0 or t > 0.2)
+        both_float = [k for k in poses["float"] if poses["float"][k] is not None and poses["firmware"].get(k) is not None]
+        dpos_float = [100.0 * math.hypot(poses["firmware"][k][0] - poses["float"][k][0],
+                                         poses["firmware"][k][1] - poses["float"][k][1]) for k in both_float]
+        dth_float = [abs(wrap_deg(poses["firmware"][k][2] - poses["float"][k][2])) for k in both_float]
         fr = {e: 100.0 * ev[e]["pose"]["fix_ratio"] for e in ENGINES}
         agree.append([sc, str(len(both)), fmt(max(dpos) if dpos else None, 3), fmt(max(dth) if dth else None, 3),
                       fmt(sorted(dpos)[len(dpos) // 2] if dpos else None, 3), str(over),
-                      fmt(fr["firmware"] - fr["fixed"], 1)])
+                      fmt(fr["firmware"] - fr["fixed"], 1),
+                      fmt(max(dpos_float) if dpos_float else None, 3), fmt(max(dth_float) if dth_float else None, 3),
+                      fmt(fr["firmware"] - fr["float"], 1)])
         checks.append((f"{sc}: firmware vs fixed within 1 cm and 0.2 deg on every frame both fix",
                        f"{over} of {len(both)} frames outside (max {fmt(max(dpos) if dpos else None, 3)} cm, "
                        f"{fmt(max(dth) if dth else None, 3)} deg)", over == 0 and len(both) > 0))
@@ -135,16 +141,18 @@ def main():
              "`firmware` the DM6437 application's host build (firmware/app/ over hal/host/, poses decoded",
              "from its UART stream). frames/s is summary.json's fps on this host (the DSP's own time per frame",
              "is reports/frame_budget.md's); the firmware's host build runs its C single-threaded, the whole-frame",
-             "class mask of recognition included.", "", "## Acceptance (issue 10)", "",
+             "class mask of recognition included.", "", "## Acceptance (issues 10, 13: default options)", "",
              table(["figure", "measured", "verdict"], [[c, m, "PASS" if ok else "FAIL"] for c, m, ok in checks]), "",
              "## The three engines per scenario", "",
              table(["scenario", "engine", "pos RMS [cm]", "pos p95 [cm]", "heading RMS [deg]", "fixes [%]",
                     "longest gap [frames]", "frames/s"], side), "",
-             "## Firmware against the fixed engine, frame by frame", "",
+             "## Firmware against the fixed engine and the float reference, frame by frame", "",
              "Over the frames where both fix: the largest and the median position difference, the largest",
-             "heading difference, the frames beyond 1 cm or 0.2 deg, and the fix-ratio difference.", "",
+             "heading difference, the frames beyond 1 cm or 0.2 deg, and the fix-ratio difference; then the",
+             "same largest differences and fix-ratio difference against the float reference.", "",
              table(["scenario", "frames both fix", "max d pos [cm]", "max d heading [deg]", "median d pos [cm]",
-                    "frames > 1 cm / 0.2 deg", "fix ratio firmware - fixed [pp]"], agree), ""]
+                    "frames > 1 cm / 0.2 deg", "fix ratio firmware - fixed [pp]", "vs float: max d pos [cm]",
+                    "max d heading [deg]", "fix ratio firmware - float [pp]"], agree), ""]
     if handover_rows:
         lines += ["## landmark_sequence hand-overs", "",
                   "Gaps (runs of frames without a fix) that start within 3 frames of a hand-over, per engine.", "",

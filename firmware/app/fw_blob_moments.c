@@ -1,0 +1,29 @@
+#include "firmware/app/fw_blob_moments.h"
+
+#include <math.h>
+
+void fw_blob_moments_clear(fw_blob_moments *m) { m->n = m->sx = m->sy = m->sxx = m->syy = m->sxy = 0.0; }
+
+void fw_blob_moments_add(fw_blob_moments *m, double dx, double dy) {
+  m->n += 1.0;
+  m->sx += dx;
+  m->sy += dy;
+  m->sxx += dx * dx;
+  m->syy += dy * dy;
+  m->sxy += dx * dy;
+}
+
+double fw_blob_major_extent(const fw_blob_moments *m) {
+  double mx, my, cxx, cyy, cxy, half_trace, det_part, lambda;
+  if (m->n < 2.0) return 0.0;
+  mx = m->sx / m->n;
+  my = m->sy / m->n;
+  cxx = m->sxx / m->n - mx * mx;
+  cyy = m->syy / m->n - my * my;
+  cxy = m->sxy / m->n - mx * my;
+  /* the larger eigenvalue of [[cxx, cxy], [cxy, cyy]] */
+  half_trace = 0.5 * (cxx + cyy);
+  det_part = sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+  lambda = half_trace + det_part + 1.0 / 12.0;
+  return 4.0 * sqrt(lambda > 0.0 ? lambda : 0.0);
+}
