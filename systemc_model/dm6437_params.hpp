@@ -77,14 +77,14 @@ namespace omninav::sc {
   X(rts_trig_cycles, 1800.0, "cycles", "ASSUMPTION: sin, cos, tan, atan2 in the RTS (range reduction + polynomial in emulated double)") \
   X(other_step_cycles, 150.0, "cycles", "count of firmware/app: per work mark, the calls, argument set-up and loop prologues around the step (~40 instructions + branch delay slots)") \
   X(other_propagation_cycles_per_particle, 70.0, "cycles", "count of fw_fmepf.c propagate: 4 float -> Q16.16 conversions and 4 back in integer (fw_round.c, ~25 and ~30 ops each), ~3 ops a cycle") \
-  X(other_cloud_float_ops_per_particle, 16.0, "ops", "count of fw_fmepf.c cloud_statistics (4a, once a frame): weighted mean 2 mul 2 add, variance 2 sub 4 mul 2 add, velocity 2 mul 2 add, float in the RTS") \
+  X(other_cloud_cycles_per_particle, 72.0, "cycles", "count of fw_fmepf.c cloud_statistics + particle_moments_cn (4a, once a frame, integer): 4 float -> Q16.16 and the weight -> Q31 (fw_round_pow2f, ~33 ops each), 4 weighted sums (MPY32 + 64-bit add, ~4 ops each), 2 squared deviations (round, saturate, square, times the Q15 weight, add: ~17 ops each): ~215 ops, ~3 a cycle") \
+  X(other_isqrt_cycles, 120.0, "cycles", "count of particle_moments_cn isqrt_u64 (3 per track and frame): up to 31 steps of a 64-bit compare, subtract and 2 shifts (~7 ops) and the loop branch") \
   X(other_weighting_cycles_per_particle, 35.0, "cycles", "count of fw_fmepf.c match_roi + weigh_particles per particle: window origin (2 fw_floor_pow2), band test, rho clamp, weight to Q31 and back in integer (fw_round.c): ~105 ops, ~3 a cycle; no float") \
   X(other_match_float_ops, 25.0, "ops", "count of fw_fmepf.c per ROI pass: region_of_interest (margin, clamps, mean +- half: ~20), foreground ratio (a division, a min) in float (RTS)") \
   X(other_members_cycles_per_pixel_pair, 3.0, "cycles", "count of fw_color / foreground ratio: 2 loads, 4 compares, 3 adds per UYVY pair") \
   X(other_centroid_cycles_per_pixel, 4.0, "cycles", "count of weighted_centroid_cn (natural C): a load, a histogram-weight look-up, 3 MACs per pixel") \
   X(other_centroid_double_ops_per_window, 12.0, "ops", "count of fw_fmepf.c refine_centre: the centre and its shift in double") \
-  X(other_reform_cycles_per_particle, 60.0, "cycles", "count of distance_weights_cn + reform_around: d^2 to Q8, the weight to Q31 and back in integer (fw_round.c, ~80 ops), a table look-up, a product per particle") \
-  X(other_reform_float_ops_per_particle, 6.0, "ops", "count of fw_fmepf.c reform_around: dx, dy, dx^2 + dy^2 and the nearest in float (RTS)") \
+  X(other_reform_cycles_per_particle, 50.0, "cycles", "count of fw_fmepf.c reform_around + particle_squared_distances_cn + distance_weights_cn (integer): x, y -> Q16.16 (~66 ops), d^2 in UQ23.8 and the nearest (~22 ops), the weight to Q31 and back (~63 ops), a table look-up, a product per particle: ~150 ops, ~3 a cycle") \
   X(other_resampling_cycles_per_particle, 14.0, "cycles", "count of resample's gather of 4 arrays + the particle copy") \
   X(double_ops_per_libm_call, 10.0, "ops", "count of fw_ml.c project()/unproject(): ~40 double ops around its 4 libm calls; charged per libm call the firmware makes") \
   X(other_recognition_cycles_per_sample, 12.0, "cycles", "count of fw_class_map / fw_recognize: a coarse sample loaded and tested against the class boxes") \

@@ -24,8 +24,8 @@ double other_code_cycles(const Dm6437Params& p, const fw_tracker_tuning& tuning,
       return p.other_step_cycles + items * p.other_recognition_cycles_per_sample +
              size * p.other_recognition_cycles_per_window;
     case HAL_WORK_PROPAGATION:
-      return p.other_step_cycles + items * (p.other_propagation_cycles_per_particle +
-                                            p.other_cloud_float_ops_per_particle * p.rts_float_op_cycles);
+      return p.other_step_cycles + 3.0 * p.other_isqrt_cycles +
+             items * (p.other_propagation_cycles_per_particle + p.other_cloud_cycles_per_particle);
     case HAL_WORK_WEIGHTING:
       return p.other_step_cycles + items * p.other_weighting_cycles_per_particle;
     case HAL_WORK_ROI_MATCH:  // items = positions (the kernel's), size = window pixels (foreground ratio)
@@ -35,7 +35,7 @@ double other_code_cycles(const Dm6437Params& p, const fw_tracker_tuning& tuning,
       return p.other_step_cycles +
              items * (size * p.other_centroid_cycles_per_pixel +
                       p.other_centroid_double_ops_per_window * p.rts_double_op_cycles) +
-             n * (p.other_reform_cycles_per_particle + p.other_reform_float_ops_per_particle * p.rts_float_op_cycles);
+             n * p.other_reform_cycles_per_particle;
     case HAL_WORK_RESAMPLING:
       return p.other_step_cycles + items * p.other_resampling_cycles_per_particle;
     case HAL_WORK_LOCALIZE:  // items = landmarks used, size = projections with Jacobian (iterations, CRLB)

@@ -118,22 +118,6 @@ Eigen::Vector2f ColorParticleCore::weighted_mean() const {
   return m;
 }
 
-Eigen::Vector2f ColorParticleCore::weighted_velocity() const {
-  Eigen::Vector2f m = Eigen::Vector2f::Zero();
-  for (int i = 0; i < size(); ++i) m += w_[i] * Eigen::Vector2f(vx_[i], vy_[i]);
-  return m;
-}
-
-Eigen::Vector2f ColorParticleCore::weighted_std() const {
-  const Eigen::Vector2f m = weighted_mean();
-  Eigen::Vector2f s = Eigen::Vector2f::Zero();
-  for (int i = 0; i < size(); ++i) {
-    const Eigen::Vector2f d(x_[i] - m.x(), y_[i] - m.y());
-    s += w_[i] * d.cwiseProduct(d);
-  }
-  return s.cwiseSqrt();
-}
-
 void ColorParticleCore::window_top_left(const Frame& frame, double cx, double cy, int* x0, int* y0) const {
   // pixel centres are integers, so a window of w pixels centred at cx starts at cx - (w - 1) / 2
   const auto clamp_start = [](double c, int win, int size) {

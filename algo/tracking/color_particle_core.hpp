@@ -47,8 +47,6 @@ class ColorParticleCore {
   void reseed(float cx, float cy, float vx, float vy);
 
   Eigen::Vector2f weighted_mean() const;
-  Eigen::Vector2f weighted_velocity() const;
-  Eigen::Vector2f weighted_std() const;
 
   // Top-left of the window centred at (cx, cy), clamped inside the frame.
   void window_top_left(const Frame& frame, double cx, double cy, int* x0, int* y0) const;
@@ -73,6 +71,8 @@ class ColorParticleCore {
   FmepfKernels& kernels() const { return *kernels_; }
   std::vector<float>& x() { return x_; }
   std::vector<float>& y() { return y_; }
+  const std::vector<float>& vx() const { return vx_; }
+  const std::vector<float>& vy() const { return vy_; }
   std::vector<float>& w() { return w_; }
   const ParticleParams& params() const { return params_; }
   XorshiftRng& rng() { return rng_; }

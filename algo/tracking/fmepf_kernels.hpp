@@ -24,6 +24,15 @@
 
 namespace omninav {
 
+// What Step 4a reads of the propagated cloud (FmepfTracker::region_of_interest): the weighted mean
+// position, the per-axis weighted standard deviation about it and the norm of the weighted mean
+// velocity, pixels (per frame).
+struct CloudStatistics {
+  float mean_x = 0.0f, mean_y = 0.0f;
+  float std_x = 0.0f, std_y = 0.0f;
+  float speed = 0.0f;
+};
+
 struct RoiMatchResult {
   int x0 = 0, y0 = 0;   // top-left pixel of the best window
   float score = 0.0f;   // its Bhattacharyya coefficient
@@ -79,6 +88,16 @@ class FmepfKernels {
   // 1; uniform if every product is 0. The reference is weigh_particles with rho = -d2 (the same
   // formula); a fixed-point set needs its own kernel, since rho's format is [0, 1].
   virtual void weigh_by_distance(const float* d2, int n, float inv_two_sigma_sq, float* w) const;
+
+  // Step 4a's view of the cloud (x, y, vx, vy, weights w summing to 1): mean = sum w x,
+  // std = sqrt(sum w (x - mean)^2) per axis, speed = |sum w v|. The reference sums in float in
+  // particle order.
+  virtual CloudStatistics cloud_statistics(const float* x, const float* y, const float* vx, const float* vy,
+                                           const float* w, int n) const;
+
+  // Step 4d's squared distances d2[i] = (x[i] - mx)^2 + (y[i] - my)^2, px^2 (the reference in
+  // float, the centre rounded to float); returns the smallest (INFINITY for n < 1).
+  virtual float squared_distances(const float* x, const float* y, int n, double mx, double my, float* d2) const;
 
   // Resampling (Douc & Cappe 2005), weights w (sum 1) -> ancestor indices idx[0..n-1]:
   // systematic: the j-th pointer is (u0 + j) / n with one draw u0 in [0, 1);

@@ -22,9 +22,9 @@ void FmepfTracker::init(const Frame& frame, const TargetBox& box) {
 }
 
 cv::Rect FmepfTracker::region_of_interest(const Frame& frame, float scale) const {
-  const Eigen::Vector2f mean = core_.weighted_mean();
-  const Eigen::Vector2f spread = core_.weighted_std() * params_.cloud_sigmas;
-  float margin = params_.min_margin_px + params_.velocity_gain * core_.weighted_velocity().norm() +
+  const Eigen::Vector2f mean(cloud_.mean_x, cloud_.mean_y);
+  const Eigen::Vector2f spread = Eigen::Vector2f(cloud_.std_x, cloud_.std_y) * params_.cloud_sigmas;
+  float margin = params_.min_margin_px + params_.velocity_gain * cloud_.speed +
                  params_.miss_growth_px * static_cast<float>(misses_);
   if (age_ < params_.acquire_frames) margin += params_.acquire_margin_px;
   margin = std::min(margin * scale, params_.max_margin_px);
@@ -38,15 +38,8 @@ cv::Rect FmepfTracker::region_of_interest(const Frame& frame, float scale) const
 }
 
 void FmepfTracker::reform_around(const Eigen::Vector2d& match) {
-  std::vector<float>& x = core_.x();
-  std::vector<float>& y = core_.y();
-  float nearest = INFINITY;
-  for (int i = 0; i < core_.size(); ++i) {
-    const float dx = x[i] - static_cast<float>(match.x());
-    const float dy = y[i] - static_cast<float>(match.y());
-    dist_sq_[i] = dx * dx + dy * dy;
-    nearest = std::min(nearest, dist_sq_[i]);
-  }
+  const float nearest = core_.kernels().squared_distances(core_.x().data(), core_.y().data(), core_.size(),
+                                                          match.x(), match.y(), dist_sq_.data());
   if (std::sqrt(nearest) > params_.reseed_gate_px) {
     const float vx = static_cast<float>(match.x() - box_.cx);
     const float vy = static_cast<float>(match.y() - box_.cy);
@@ -61,6 +54,8 @@ void FmepfTracker::reform_around(const Eigen::Vector2d& match) {
 TrackResult FmepfTracker::update(const Frame& frame) {
   if (!ready_ || frame.width() < core_.win_w() || frame.height() < core_.win_h()) return {box_, 0.0, false};
   core_.propagate();  // Step 2
+  cloud_ = core_.kernels().cloud_statistics(core_.x().data(), core_.y().data(), core_.vx().data(), core_.vy().data(),
+                                            core_.w().data(), core_.size());  // what 4a reads, once a frame
   // 4a-4b, widened up to max_expansions times while the best window is weak or on the ROI's inner
   // border (the target may lie beyond it: a sudden start or turn)
   RoiMatchResult match;

@@ -85,6 +85,7 @@ class FmepfTracker : public SingleTargetTracker {
   int age_ = 0;
   int misses_ = 0;
   cv::Rect roi_;
+  CloudStatistics cloud_;           // 4a's view of the propagated cloud, once a frame
   std::vector<float> dist_sq_;      // 4d scratch: squared distance to the match, px^2
   std::vector<float> score_map_;    // 4b's rho per ROI position, read by Step 3
 };

@@ -9,6 +9,7 @@
 #include "dsp_kernels/fmepf/resample_q31.h"
 #include "dsp_kernels/fmepf/roi_match.h"
 #include "dsp_kernels/measurement/distance_weights.h"
+#include "dsp_kernels/measurement/particle_moments.h"
 #include "dsp_kernels/measurement/weighted_centroid.h"
 #include "firmware/app/fw_dma.h"
 #include "firmware/app/fw_platform.h"
@@ -113,7 +114,23 @@ static void rng64_skip_gaussians(fw_rng64 *rng, int count) {
  * bits as the fixed engine's floor(v * scale + 0.5) in double). */
 static int32_t to_fixed(double v, int bits, int32_t lo, int32_t hi) { return (int32_t)fw_round_pow2(v, bits, lo, hi); }
 
-static uint32_t to_q31(double v) { return (uint32_t)fw_round_pow2(v, Q31_BITS, 0, (int64_t)1 << 31); }
+static uint32_t to_q31(float v) { return (uint32_t)fw_round_pow2f(v, Q31_BITS, 0, (int64_t)1 << 31); }
+
+/* The same conversions of a float, without the RTS's float -> double call (fw_round.h). */
+static int32_t to_fixed_f(float v, int bits, int32_t lo, int32_t hi) { return (int32_t)fw_round_pow2f(v, bits, lo, hi); }
+
+/* The particles' positions (and velocities, with `velocities`) as Q16.16 in S.q16's planes, as
+ * the fixed engine's FixedFmepfKernels::positions_q16. */
+static void state_q16(const fw_fmepf *t, int velocities) {
+  const float *planes[4];
+  int p, i;
+  planes[0] = t->x;
+  planes[1] = t->y;
+  planes[2] = t->vx;
+  planes[3] = t->vy;
+  for (p = 0; p < (velocities ? 4 : 2); ++p)
+    for (i = 0; i < t->n; ++i) S.q16[p][i] = to_fixed_f(planes[p][i], Q16_BITS, INT32_MIN, INT32_MAX);
+}
 
 static float minf(float a, float b) { return b < a ? b : a; }
 static float maxf(float a, float b) { return a < b ? b : a; }
@@ -272,27 +289,25 @@ static void weighted_mean(const fw_fmepf *t, float *mx, float *my) {
   *my = y;
 }
 
-/* What 4a reads of the propagated cloud: its weighted mean, standard deviations and mean speed.
- * Computed once per frame (the cloud does not move while the ROI widens). sqrtf of a float is
- * (float)sqrt((double)x) exactly (both correctly rounded), so these are the reference's values. */
+/* What 4a reads of the propagated cloud: its weighted mean, standard deviations and mean speed,
+ * in integer arithmetic (particle_moments.h: Q16.16 positions, Q31 weights), as the fixed
+ * engine's FixedFmepfKernels::cloud_statistics. Computed once per frame (the cloud does not move
+ * while the ROI widens). */
 typedef struct cloud_stats {
   float mx, my, sx, sy, speed;
 } cloud_stats;
 
 static void cloud_statistics(const fw_fmepf *t, cloud_stats *c) {
-  float x = 0.0f, y = 0.0f, vx = 0.0f, vy = 0.0f;
+  particle_moments m;
   int i;
-  weighted_mean(t, &c->mx, &c->my);
-  for (i = 0; i < t->n; ++i) {
-    const float dx = t->x[i] - c->mx, dy = t->y[i] - c->my;
-    x += t->w[i] * (dx * dx);
-    y += t->w[i] * (dy * dy);
-    vx += t->w[i] * t->vx[i];
-    vy += t->w[i] * t->vy[i];
-  }
-  c->sx = sqrtf(x);
-  c->sy = sqrtf(y);
-  c->speed = sqrtf(vx * vx + vy * vy);
+  state_q16(t, 1);
+  for (i = 0; i < t->n; ++i) S.w_q31[i] = to_q31(t->w[i]);
+  (void)particle_cloud_moments_cn(S.q16[0], S.q16[1], S.q16[2], S.q16[3], S.w_q31, t->n, &m); /* n checked at init */
+  c->mx = fw_float_of_fixed(m.mean_x_q16, Q16_BITS);
+  c->my = fw_float_of_fixed(m.mean_y_q16, Q16_BITS);
+  c->sx = fw_float_of_fixed(m.std_x_q8, Q8_BITS);
+  c->sy = fw_float_of_fixed(m.std_y_q8, Q8_BITS);
+  c->speed = fw_float_of_fixed(m.speed_q16, Q16_BITS);
 }
 
 /* ---- Steps 2, 4a ------------------------------------------------------------------------------ */
@@ -305,8 +320,7 @@ static void propagate(fw_fmepf *t) {
   planes[2] = t->vx;
   planes[3] = t->vy;
   rng64_skip_gaussians(&t->rng, 4 * t->n); /* the reference's float draws (its kernels ignore them) */
-  for (p = 0; p < 4; ++p)
-    for (i = 0; i < t->n; ++i) S.q16[p][i] = to_fixed(planes[p][i], Q16_BITS, INT32_MIN, INT32_MAX);
+  state_q16(t, 1);
   propagate_cv(S.q16[0], S.q16[1], S.q16[2], S.q16[3], t->n, to_fixed(TUNING_SIGMA_POS_PX, Q8_BITS, 0, 32767),
                to_fixed(TUNING_SIGMA_VEL_PX, Q8_BITS, 0, 32767), &t->noise_state);
   for (p = 0; p < 4; ++p)
@@ -414,23 +428,25 @@ static void refine_centre(const fw_fmepf *t, const hal_frame *f, int x0, int y0,
   *cy = fy;
 }
 
+/* 4d: the squared distances in UQ23.8 from the Q16.16 positions (particle_moments.h), as the fixed
+ * engine's FixedFmepfKernels::squared_distances; its floats d2_q8 / 2^8 are exact (d2_q8 < 2^24),
+ * so distance_weights gets the same UQ23.8 in both. The reseed gate sqrt(nearest) > gate is
+ * nearest > gate^2 on those exact values. */
+#define RESEED_GATE_SQ_Q8 ((int32_t)(TUNING_FMEPF_RESEED_GATE_PX * TUNING_FMEPF_RESEED_GATE_PX * 256.0f))
+
 static void reform_around(fw_fmepf *t, double mx, double my) {
-  float nearest = (float)HUGE_VAL, inv_two_sigma_sq;
+  int32_t nearest;
+  float inv_two_sigma_sq;
   int i;
-  for (i = 0; i < t->n; ++i) {
-    const float dx = t->x[i] - (float)mx, dy = t->y[i] - (float)my;
-    S.tmp[i] = dx * dx + dy * dy;
-    nearest = minf(nearest, S.tmp[i]);
-  }
-  if (nearest > TUNING_FMEPF_RESEED_GATE_PX * TUNING_FMEPF_RESEED_GATE_PX) { /* sqrt(nearest) > gate */
+  state_q16(t, 0);
+  nearest = particle_squared_distances_cn(S.q16[0], S.q16[1], t->n, to_fixed(mx, Q16_BITS, INT32_MIN, INT32_MAX),
+                                          to_fixed(my, Q16_BITS, INT32_MIN, INT32_MAX), S.d2_q8);
+  if (nearest > RESEED_GATE_SQ_Q8) {
     reseed(t, (float)mx, (float)my, (float)(mx - t->cx), (float)(my - t->cy));
     return;
   }
   inv_two_sigma_sq = 1.0f / (2.0f * TUNING_FMEPF_MATCH_SIGMA_PX * TUNING_FMEPF_MATCH_SIGMA_PX);
-  for (i = 0; i < t->n; ++i) {
-    S.d2_q8[i] = to_fixed(S.tmp[i], Q8_BITS, 0, INT32_MAX);
-    S.w_q31[i] = to_q31(t->w[i]);
-  }
+  for (i = 0; i < t->n; ++i) S.w_q31[i] = to_q31(t->w[i]);
   distance_weights_cn(S.d2_q8, t->n, (uint32_t)to_fixed(inv_two_sigma_sq, Q12_BITS, 0, 65535), S.w_q31);
   for (i = 0; i < t->n; ++i) t->w[i] = fw_float_of_fixed(S.w_q31[i], Q31_BITS);
 }

@@ -38,6 +38,22 @@ int64_t fw_round_pow2(double v, int shift, int64_t lo, int64_t hi) {
   return r < lo ? lo : r > hi ? hi : r;
 }
 
+int64_t fw_round_pow2f(float v, int shift, int64_t lo, int64_t hi) {
+  uint32_t word;
+  uint64_t bits;
+  uint32_t exponent;
+  double d;
+  memcpy(&word, &v, sizeof word);
+  exponent = (word >> 23) & 0xFFu;
+  bits = (uint64_t)(word >> 31) << 63;
+  if (exponent == 0xFFu)
+    bits |= ((uint64_t)0x7FF << MANTISSA_BITS) | ((uint64_t)(word & 0x7FFFFFu) << 29); /* inf, NaN */
+  else if (exponent != 0)
+    bits |= ((uint64_t)(exponent + (EXPONENT_BIAS - 127)) << MANTISSA_BITS) | ((uint64_t)(word & 0x7FFFFFu) << 29);
+  memcpy(&d, &bits, sizeof d);
+  return fw_round_pow2(d, shift, lo, hi);
+}
+
 long fw_round_half_away(double v) {
   int finite;
   const int64_t limit = 2147483647L;

@@ -23,6 +23,12 @@ int64_t fw_floor_pow2(double v, int shift, int *finite);
  * the clamp, as the fixed engine's to_fixed does. */
 int64_t fw_round_pow2(double v, int shift, int64_t lo, int64_t hi);
 
+/* fw_round_pow2 of a float, widened to double by its bits (sign, exponent + 896, mantissa << 29;
+ * a subnormal float, |v| < 2^-126, as 0): a few integer operations where (double)v would be an
+ * RTS conversion call on the C64x+. The same result as fw_round_pow2((double)v, ...) for every
+ * float with |v * 2^shift| >= 1/2 or v zero or normal. */
+int64_t fw_round_pow2f(float v, int shift, int64_t lo, int64_t hi);
+
 /* q * 2^-bits as the nearest float (ties to even): (float)q * 2^-bits, as the fixed engine's
  * (float)(q / 2^bits) in double, in integer shifts (no RTS conversion or multiply). |q| < 2^63,
  * bits such that the result is a normal float (the firmware's: Q8..Q31 of pixels and weights). */

@@ -38,6 +38,7 @@ set(OMNINAV_DM6437_SOURCES
   dsp_kernels/fmepf/roi_match_dense.c
   dsp_kernels/fmepf/roi_match_dense_cn.c
   dsp_kernels/measurement/distance_weights_cn.c
+  dsp_kernels/measurement/particle_moments_cn.c
   dsp_kernels/measurement/weighted_centroid_cn.c
 )
 list(TRANSFORM OMNINAV_DM6437_SOURCES PREPEND "${OMNINAV_ROOT}/")

@@ -13,6 +13,7 @@ extern "C" {
 #include "dsp_kernels/fmepf/resample_q31.h"
 #include "dsp_kernels/fmepf/roi_match.h"
 #include "dsp_kernels/measurement/distance_weights.h"
+#include "dsp_kernels/measurement/particle_moments.h"
 #include "dsp_kernels/measurement/weighted_centroid.h"
 }
 
@@ -173,6 +174,45 @@ float FixedFmepfKernels::weigh_particles(const float* rho, int n, float inv_two_
   return sum_sq > 0.0 ? static_cast<float>(1.0 / sum_sq) : static_cast<float>(n);
 }
 
+void FixedFmepfKernels::positions_q16(const float* x, const float* y, const float* vx, const float* vy, int n) const {
+  const size_t m = static_cast<size_t>(n);
+  state_q16_.resize(4 * m);
+  const float* const planes[4] = {x, y, vx, vy};
+  for (size_t p = 0; p < 4 && planes[p] != nullptr; ++p)
+    for (size_t i = 0; i < m; ++i) state_q16_[p * m + i] = to_fixed(planes[p][i], kQ16, -2147483648.0, 2147483647.0);
+}
+
+CloudStatistics FixedFmepfKernels::cloud_statistics(const float* x, const float* y, const float* vx, const float* vy,
+                                                    const float* w, int n) const {
+  if (n < 1 || n > PARTICLE_MOMENTS_MAX_N) return reference().cloud_statistics(x, y, vx, vy, w, n);
+  const size_t m = static_cast<size_t>(n);
+  positions_q16(x, y, vx, vy, n);
+  w_q31_.resize(m);
+  for (size_t i = 0; i < m; ++i) w_q31_[i] = to_q31(w[i]);
+  particle_moments r{};
+  particle_cloud_moments_cn(&state_q16_[0], &state_q16_[m], &state_q16_[2 * m], &state_q16_[3 * m], w_q31_.data(), n,
+                            &r);
+  CloudStatistics c;
+  c.mean_x = static_cast<float>(r.mean_x_q16 / kQ16);
+  c.mean_y = static_cast<float>(r.mean_y_q16 / kQ16);
+  c.std_x = static_cast<float>(r.std_x_q8 / 256.0);
+  c.std_y = static_cast<float>(r.std_y_q8 / 256.0);
+  c.speed = static_cast<float>(r.speed_q16 / kQ16);
+  return c;
+}
+
+float FixedFmepfKernels::squared_distances(const float* x, const float* y, int n, double mx, double my,
+                                           float* d2) const {
+  if (n < 1) return INFINITY;
+  positions_q16(x, y, nullptr, nullptr, n);
+  d2_q8_.resize(static_cast<size_t>(n));
+  const int32_t nearest = particle_squared_distances_cn(&state_q16_[0], &state_q16_[static_cast<size_t>(n)], n,
+                                                        to_fixed(mx, kQ16, -2147483648.0, 2147483647.0),
+                                                        to_fixed(my, kQ16, -2147483648.0, 2147483647.0), d2_q8_.data());
+  for (int i = 0; i < n; ++i) d2[i] = static_cast<float>(d2_q8_[i] / 256.0);  // exact: d2_q8 < 2^24
+  return static_cast<float>(nearest / 256.0);
+}
+
 void FixedFmepfKernels::resample(const float* w, int n, const float* u, int u_count, int* idx) const {
   w_q31_.resize(static_cast<size_t>(n));
   u_q16_.resize(static_cast<size_t>(u_count));
@@ -207,10 +247,8 @@ void FixedFmepfKernels::propagate_cv(float* x, float* y, float* vx, float* vy, i
   (void)g;  // the fixed path draws its own noise (xorshift32 + Gaussian table), see the header
   if (n <= 0) return;
   const size_t m = static_cast<size_t>(n);
-  state_q16_.resize(4 * m);
+  positions_q16(x, y, vx, vy, n);
   float* const planes[4] = {x, y, vx, vy};
-  for (size_t p = 0; p < 4; ++p)
-    for (size_t i = 0; i < m; ++i) state_q16_[p * m + i] = to_fixed(planes[p][i], kQ16, -2147483648.0, 2147483647.0);
   const int sp = to_fixed(sigma_pos, 256.0, 0.0, 32767.0), sv = to_fixed(sigma_vel, 256.0, 0.0, 32767.0);
   auto kernel = form_ == FixedKernelForm::kIntrinsic ? ::propagate_cv : ::propagate_cv_cn;
   kernel(&state_q16_[0], &state_q16_[m], &state_q16_[2 * m], &state_q16_[3 * m], n, sp, sv, &noise_state_);

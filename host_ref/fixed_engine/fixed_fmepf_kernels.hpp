@@ -4,8 +4,9 @@
 //
 // At the boundary floats become the kernels' formats and back: rho <-> Q15, weights <-> Q31,
 // particle states <-> Q16.16, sigmas -> UQ8.8, k = 1/(2 sigma^2) -> UQ8.8 (UQ4.12 for 4d's
-// distance weights), squared distances -> UQ23.8, foreground bin weights -> UQ1.15, centroids
-// <- Q16.16, resampling offsets -> UQ0.16. Where the fixed path cannot take an input the call runs
+// distance weights), squared distances -> UQ23.8 (computed from the Q16.16 positions,
+// particle_moments.h, as the cloud's mean, spread and speed are), foreground bin weights -> UQ1.15,
+// centroids <- Q16.16, resampling offsets -> UQ0.16. Where the fixed path cannot take an input the call runs
 // the float reference instead and counts it (float_fallbacks()): windows over 4095 pixels (the
 // square-root table), particle sets over 1024, a 4d sigma below 0.18 px. Every call of the float
 // reference goes through one counted path, so a step that falls back to float without being
@@ -50,6 +51,9 @@ class FixedFmepfKernels : public FmepfKernels {
                           const float* bin_weight, float* cx, float* cy) const override;
   float weigh_particles(const float* rho, int n, float inv_two_sigma_sq, float* w) const override;
   void weigh_by_distance(const float* d2, int n, float inv_two_sigma_sq, float* w) const override;
+  CloudStatistics cloud_statistics(const float* x, const float* y, const float* vx, const float* vy, const float* w,
+                                   int n) const override;
+  float squared_distances(const float* x, const float* y, int n, double mx, double my, float* d2) const override;
   void resample_systematic(const float* w, int n, float u0, int* idx) const override;
   void resample_stratified(const float* w, int n, const float* u, int* idx) const override;
   void propagate_cv(float* x, float* y, float* vx, float* vy, int n, const float* g, float sigma_pos,
@@ -62,6 +66,8 @@ class FixedFmepfKernels : public FmepfKernels {
   int nbins() const { return (256 >> bin_shift_) * (256 >> bin_shift_); }
   int hist_into(const uint8_t* uyvy, int stride_bytes, int x0, int y0, int w, int h, uint16_t* hist) const;
   int32_t rho_q15_of(const uint16_t* aligned_hist, int total) const;
+  // x, y (and vx, vy if given) into state_q16_'s planes, Q16.16.
+  void positions_q16(const float* x, const float* y, const float* vx, const float* vy, int n) const;
   void resample(const float* w, int n, const float* u, int u_count, int* idx) const;
 
   FixedKernelForm form_;

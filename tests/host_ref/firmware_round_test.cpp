@@ -63,6 +63,31 @@ TEST(FirmwareRound, TiesAndSignsAndLimits) {
   EXPECT_EQ(fw_round_pow2(5e9, 0, 0, 65535), 65535);
 }
 
+TEST(FirmwareRound, TheFloatFormWidensByBitsAsTheConversionDoes) {
+  // fw_round_pow2f(v) is the fixed engine's to_fixed((double)v) for floats of every magnitude, the
+  // subnormals (|v| < 2^-126, read as 0: their product with 2^s rounds to 0 below s = 60 anyway),
+  // zero of either sign and the non-finite
+  std::mt19937_64 rng(13);
+  std::uniform_int_distribution<uint32_t> any_bits;
+  int compared = 0;
+  for (int i = 0; i < 400000; ++i) {
+    uint32_t word = any_bits(rng);
+    if (i % 4 == 0) word &= 0x807FFFFFu;  // a subnormal (or a zero)
+    float v = 0.0f;
+    std::memcpy(&v, &word, sizeof v);
+    for (int s : {0, 8, 12, 15, 16, 31}) {
+      ASSERT_EQ(fw_round_pow2f(v, s, INT32_MIN, INT32_MAX), reference_round(v, s, INT32_MIN, INT32_MAX)) << v << " " << s;
+      ASSERT_EQ(fw_round_pow2f(v, s, 0, int64_t{1} << 31), reference_round(v, s, 0, int64_t{1} << 31)) << v << " " << s;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 2400000);
+  for (float v : {0.5f, -0.5f, 1.5f, -2.5f, 0.0f, -0.0f, 1e-40f, -1e-40f, 65535.5f, 1e30f, -1e30f,
+                  std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                  std::numeric_limits<float>::quiet_NaN()})
+    EXPECT_EQ(fw_round_pow2f(v, 16, INT32_MIN, INT32_MAX), reference_round(v, 16, INT32_MIN, INT32_MAX)) << v;
+}
+
 TEST(FirmwareRound, NonFiniteIsZeroBeforeTheClamp) {
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
   for (double v : {inf, -inf, nan}) {
