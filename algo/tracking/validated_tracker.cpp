@@ -45,6 +45,7 @@ void ValidatedTracker::init(const Frame& frame, const TargetBox& box) {
   target.normalize();
   model_ = target;
   fg_total_init_ = foreground_weight(frame, window, model_, fg_weight_);
+  target_only_share_ = fg_total_init_ / window.area();
 }
 
 double ValidatedTracker::colour_score(const Frame& frame, const TargetBox& box) const {

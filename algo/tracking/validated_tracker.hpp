@@ -32,6 +32,10 @@ class ValidatedTracker final : public SingleTargetTracker {
 
   // The colour score of `box` in `frame` against the model learned at init (0 before init).
   double colour_score(const Frame& frame, const TargetBox& box) const;
+  // The init box's mean foreground weight per pixel (0..1): how much of its colour its surround
+  // lacks. Near 0 the model has no colour of its own (a dim, near-neutral target on a like
+  // background), the foreground ratio says nothing and rho alone cannot tell a wrong target.
+  double target_only_share() const { return target_only_share_; }
 
  private:
   std::unique_ptr<SingleTargetTracker> inner_;
@@ -39,6 +43,7 @@ class ValidatedTracker final : public SingleTargetTracker {
   UvHistogram model_;
   std::vector<float> fg_weight_;
   double fg_total_init_ = 0.0;
+  double target_only_share_ = 0.0;
   bool ready_ = false;
 };
 

@@ -52,7 +52,7 @@ void run_track(const TrackOptions& o) {
   TrackerOptions tracker_options;
   tracker_options.particles = o.particles;
   tracker_options.seed = o.seed;
-  std::unique_ptr<SingleTargetTracker> tracker;
+  std::unique_ptr<ValidatedTracker> tracker;
   try {
     // every kind through the same validity test as in the navigator (validated_tracker.hpp)
     tracker = std::make_unique<ValidatedTracker>(make_tracker(o.tracker, tracker_options), tracker_options.min_score,
@@ -138,6 +138,7 @@ void run_track(const TrackOptions& o) {
                                   {"tracker", o.tracker},      {"particles", o.particles},
                                   {"seed", o.seed},            {"input", o.input},
                                   {"start_frame", o.start_frame}, {"overlay", o.overlay},
+                                  {"target_only_share", tracker->target_only_share()},
                                   {"init", {init.cx - init.w / 2 + 0.5, init.cy - init.h / 2 + 0.5, init.w, init.h}}};
   write_text_file(summary_path, summary.dump(2) + "\n");
   std::cout << "track: " << frames << " frames, " << valid << " valid, " << static_cast<long>(summary["fps"].get<double>())

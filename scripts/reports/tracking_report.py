@@ -105,13 +105,44 @@ def plot_center_error(work, scenarios, trackers, out_png):
     plt.close(fig)
 
 
+def previous_figures(path):
+    """{(scenario, tracker): (centre err mean, prec@5px)} from the report this run replaces (its
+    per-scenario tables), so the new tables show the figures before this regeneration beside them."""
+    figures, scenario, header = {}, None, []
+    if not os.path.exists(path):
+        return figures
+    with open(path) as f:
+        for line in f:
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if line.startswith("## "):
+                scenario, header = line[3:].split(" (")[0].strip(), []
+            elif line.startswith("| tracker"):
+                header = cells
+            elif scenario and header and line.startswith("| ") and len(cells) == len(header):
+                if "centre err mean px" in header and "prec@5px" in header:
+                    figures[(scenario, cells[0])] = (cells[header.index("centre err mean px")],
+                                                     cells[header.index("prec@5px")])
+    return figures
+    with open(path) as f:
+        for line in f:
+            if line.startswith("## "):
+                scenario = line[3:].split(" (")[0].strip()
+            elif scenario and line.startswith("| ") and not line.startswith("| tracker"):
+                cells = [c.strip() for c in line.strip().strip("|").split("|")]
+                if len(cells) >= 5:
+                    figures[(scenario, cells[0])] = (cells[1], cells[4])
+    return figures
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--work", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--scenarios", nargs="+", required=True)
     ap.add_argument("--trackers", nargs="+", required=True)
+    ap.add_argument("--real-footage", help="Markdown section from real_footage.py, put in as it is")
     args = ap.parse_args()
+    previous = previous_figures(args.out)
 
     results = {}
     for s in args.scenarios:
@@ -133,12 +164,11 @@ def main():
         "landmark + localization), measured as process CPU time (all threads, so OpenCV's worker threads count",
         "against it; a loaded shared machine does not distort it), file I/O excluded.",
         "",
-        "Every tracker follows a 16 x 16 px window (`omninav run --window`, default 16: sized for the rendered",
-        "0.2 m landmarks, 8-22 px across, where the paper's larger landmarks had 30 x 30), except",
-        "fmepf-100-auto (`--window auto`: each track's window fitted to its landmark's blob, 5/4 of its extent,",
-        "and refitted as the image grows or shrinks, tuning/window_size_rule.h; opt-in until the firmware",
-        "follows). The PAL scenarios (pal_turn_in_place, pal_drive) have landmarks 30-50 px across; size_sweep",
-        "one growing from ~12 to 60 px.",
+        "Every tracker runs at default options: `--window auto` (each track's window fitted to its landmark's",
+        "blob, 5/4 of its extent, and refitted as the image grows or shrinks, tuning/window_size_rule.h), except",
+        "fmepf-100-w16 (`--window 16`, the earlier default, sized for the rendered 0.2 m landmarks 8-22 px",
+        "across; the firmware's window). The PAL scenarios (pal_turn_in_place, pal_drive) have landmarks 30-50",
+        "px across; size_sweep one growing from ~12 to 60 px.",
         "",
         "Every tracker goes through the same validity test (algo/tracking/validated_tracker.hpp): the colour",
         "score of its box against the model learned at init (min of Bhattacharyya rho and the foreground",
@@ -148,6 +178,10 @@ def main():
         "",
         "paper_table2 is 8 static poses of 5 frames each with a jump between them: every jump sends every",
         "tracker back to recognition, which then dominates the frame time of all trackers alike.",
+        "",
+        "`prev` columns: the figures this report had before this regeneration (same scenario and tracker",
+        "name; `-` where it had none): then every tracker ran at --window 16 and the OpenCV baselines",
+        "reported every frame valid (no common validity test).",
         "",
         "Metric definitions (host_ref/eval/tracking_metrics.hpp): centre error against the rendered image",
         f"centroid on frames the tracker claims; precision@X = share of visible frames tracked within X px; loss =",
@@ -189,20 +223,24 @@ def main():
     lines += [table([[a, b, "as measured" if ok is None else ("PASS" if ok else "FAIL")] for a, b, ok in checks],
                     ["criterion", "measured", "verdict"]), ""]
 
-    header = ["tracker", "centre err mean px", "p95 px", "prec@2px", "prec@5px", "losses", "re-acq max", "id sw.",
-              "fps", "fix ratio"]
+    header = ["tracker", "centre err mean px", "prev", "p95 px", "prec@2px", "prec@5px", "prev", "losses",
+              "re-acq max", "id sw.", "fps", "fix ratio"]
     for s in args.scenarios:
         rows = []
         for t in args.trackers:
             e, sm = results[(s, t)]
             x = e["summary"]
-            rows.append([t, fmt(x["center_err_px_mean"]), fmt(x["center_err_px_p95"]), fmt(x["precision_2px"], 3),
-                         fmt(x["precision_5px"], 3), str(x["losses"]), str(x["reacquire_frames_max"]),
+            prev_err, prev_prec = previous.get((s, t), ("-", "-"))
+            rows.append([t, fmt(x["center_err_px_mean"]), prev_err, fmt(x["center_err_px_p95"]),
+                         fmt(x["precision_2px"], 3), fmt(x["precision_5px"], 3), prev_prec, str(x["losses"]), str(x["reacquire_frames_max"]),
                          str(x["id_switches"]), fmt(x["fps"], 0), fmt(e["pose"]["fix_ratio"], 3)])
         frames = results[(s, args.trackers[0])][1]["frames"]
         lines += [f"## {s} ({frames} frames)", "", table(rows, header), ""]
 
-    styles = [("fmepf-100", "b.-"), ("fmepf-100-auto", "C0x-"), ("fmepf-50", "c.-"), ("pf-100", "m.-"), ("pf-300", "r.-"), ("csrt", "g.-"),
+    if args.real_footage:
+        with open(args.real_footage) as f:
+            lines += [f.read(), ""]
+    styles = [("fmepf-100", "b.-"), ("fmepf-100-w16", "C0x-"), ("fmepf-50", "c.-"), ("pf-100", "m.-"), ("pf-300", "r.-"), ("csrt", "g.-"),
               ("kcf", "y.-"), ("mosse", "k.:"), ("camshift", "o-")]
     styles = [(n, st if st != "o-" else "C1.-") for n, st in styles if n in args.trackers]
     if "fast_motion" in args.scenarios:
