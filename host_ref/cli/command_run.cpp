@@ -52,6 +52,10 @@ void add_run(CLI::App& app) {
   app.add_option("--engine", o->engine, "float (reference), fixed (the C64x+ fixed-point kernels) or firmware (the DM6437 firmware's host build, uart.bin kept)")->capture_default_str();
   app.add_option("--method", o->method, "localization: ml (all usable landmarks), closed or paper (the pair)")
       ->capture_default_str();
+  app.add_option("--fields", o->fields,
+                 "interlaced video: frame (the woven frame), single (the first field, its missing rows "
+                 "interpolated) or both (each field in turn, 20 ms apart; the frame's pose the mean of the two)")
+      ->capture_default_str();
   app.add_option("--size", o->size, "frame size WxH of a raw .uyvy input (default: the camera's)");
   app.add_option("--max-frames", o->max_frames, "stop after this many frames");
   app.add_flag("--overlay", o->overlay, "also write overlay.avi (MJPG)");

@@ -12,6 +12,7 @@
 #include "host_ref/io/poses_file.hpp"
 #include "host_ref/io/text_file.hpp"
 #include "host_ref/navigator/cpu_clock.hpp"
+#include "host_ref/navigator/interlace_fields.hpp"
 #include "host_ref/navigator/navigator.hpp"
 #include "host_ref/navigator/overlay_writer.hpp"
 #include "host_ref/navigator/progress_reporter.hpp"
@@ -71,6 +72,9 @@ void check_options(const RunOptions& o) {
     throw UserError("--engine firmware runs the firmware's own FMEPF, not --tracker " + o.tracker);
   if (o.engine == "fixed" && o.tracker != "fmepf" && o.tracker != "pf")  // the OpenCV trackers have no kernels
     throw UserError("--engine fixed runs the fmepf and pf trackers on the fixed-point kernels, not " + o.tracker);
+  if (!parse_field_mode(o.fields)) throw UserError("--fields '" + o.fields + "': expected frame, single or both");
+  if (o.engine == "firmware" && o.fields != "frame")  // the firmware's frame loop takes the woven frame
+    throw UserError("--fields " + o.fields + " is not in the firmware: --engine firmware takes the woven frame");
 }
 
 struct Inputs {
@@ -128,6 +132,23 @@ NavigatorConfig navigator_config(const RunOptions& o, const std::shared_ptr<Fixe
 }
 
 // The settings a run was made with, recorded in its summary.json.
+// One frame through the navigator as --fields asks (interlace_fields.hpp). The field images get
+// their own indices (2 per frame) and times, so the navigator's per-image prediction sees them in order.
+NavigatorStep step_fields(Navigator& navigator, const Frame& frame, FieldMode fields) {
+  const double half = kPalFieldIntervalS / 2;
+  switch (fields) {
+    case FieldMode::frame: return navigator.step(frame);
+    case FieldMode::single:  // the pose and its t are the first field's
+      return navigator.step(field_frame(frame, 0, frame.index, frame.t - half));
+    case FieldMode::both: {
+      const NavigatorStep first = navigator.step(field_frame(frame, 0, 2 * frame.index, frame.t - half));
+      const NavigatorStep second = navigator.step(field_frame(frame, 1, 2 * frame.index + 1, frame.t + half));
+      return merge_field_steps(first, second, frame.index, frame.t);
+    }
+  }
+  return navigator.step(frame);
+}
+
 void add_run_settings(nlohmann::json& j, const RunOptions& o, const Inputs& in) {
   j["tracker"] = o.tracker;
   j["particles"] = o.particles;
@@ -135,6 +156,7 @@ void add_run_settings(nlohmann::json& j, const RunOptions& o, const Inputs& in) 
   j["engine"] = o.engine;
   if (o.auto_window) j["window"] = "auto";
   else j["window"] = o.window_px;
+  j["fields"] = o.fields;
   j["input"] = o.input;
   j["camera"] = in.camera_path;
   j["map"] = in.map_path;
@@ -231,6 +253,7 @@ nlohmann::json run_navigator(const RunOptions& given) {
   NavigatorConfig config = navigator_config(o, fixed_stats);
   config.tracking.chroma_delay_px = chroma_delay_px(*in.camera);
   Navigator navigator(*in.camera, in.map, config);
+  const FieldMode fields = *parse_field_mode(o.fields);
   PosesCsvWriter poses(poses_path, o.force, &in.map);
   TracksCsvWriter tracks(tracks_path, o.force, &in.map);
   std::unique_ptr<OverlayWriter> overlay;
@@ -252,7 +275,7 @@ nlohmann::json run_navigator(const RunOptions& given) {
     std::optional<Frame> frame = in.source->next();
     if (!frame) break;
     const double t0 = process_cpu_seconds();
-    const NavigatorStep step = navigator.step(*frame);
+    const NavigatorStep step = step_fields(navigator, *frame, fields);
     pipeline_seconds += process_cpu_seconds() - t0;
     poses.write(step.frame, step.t, step.fix);
     tracks.write(step.frame, step.tracks);

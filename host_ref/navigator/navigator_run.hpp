@@ -28,6 +28,7 @@ struct RunOptions {
   unsigned long long seed = 1;
   std::string engine = "float";
   std::string method = "ml";
+  std::string fields = "frame";  // --fields frame|single|both: interlaced video (interlace_fields.hpp)
   std::string size;       // "WxH" for raw input; empty: from the camera file
   bool overlay = false;
   bool force = false;
