@@ -20,15 +20,38 @@ for scenario in paper_path landmark_sequence; do
 done
 
 # Issue 13's acceptance: every built-in scenario, FMEPF-100 / ml, default options (--window auto) and
-# the fixed --window 16 that the firmware runs.
+# the fixed --window 16 that the firmware runs. calibration_drive is the drive a user calibrates the
+# camera from (its camera.yaml is the nominal, miscalibrated camera on purpose): as a user would, its
+# runs use `omninav calibrate drive`'s output (calibrated.yaml beside the runs; the report says so).
 for scenario in $("$OMNINAV" render --list | awk '{print $1}'); do
   [ -d "$WORK/seq/$scenario" ] || { echo "[navigation] render $scenario"; \
     "$OMNINAV" render --scenario "$scenario" --out "$WORK/seq/$scenario" --force >/dev/null; }
+  camera=()
+  if [ "$scenario" = calibration_drive ]; then
+    echo "[navigation]   $scenario / calibrate drive"
+    mkdir -p "$WORK/acceptance/$scenario"
+    "$OMNINAV" calibrate drive --input "$WORK/seq/$scenario" --out "$WORK/acceptance/$scenario/calibrated.yaml" \
+      --no-progress --force >/dev/null
+    camera=(--camera "$WORK/acceptance/$scenario/calibrated.yaml")
+  fi
   for window in default 16; do
     run="$WORK/acceptance/$scenario/$window"
     echo "[navigation]   $scenario / fmepf-100 / --window $window"
-    extra=(); [ "$window" = 16 ] && extra=(--window 16)
+    extra=("${camera[@]}"); [ "$window" = 16 ] && extra+=(--window 16)
     "$OMNINAV" run --input "$WORK/seq/$scenario" --out "$run" --seed 1 --force --no-progress "${extra[@]}" >/dev/null
+  done
+done
+
+# Field-based processing on the interlaced scenarios (--fields single|both; frame = the runs above).
+for scenario in pal_turn_in_place pal_drive; do
+  for window in default 16; do
+    for fields in single both; do
+      run="$WORK/fields/$scenario/${window}_$fields"
+      echo "[navigation]   $scenario / fmepf-100 / --window $window --fields $fields"
+      extra=(); [ "$window" = 16 ] && extra=(--window 16)
+      "$OMNINAV" run --input "$WORK/seq/$scenario" --out "$run" --fields "$fields" --seed 1 --force --no-progress \
+        "${extra[@]}" >/dev/null
+    done
   done
 done
 

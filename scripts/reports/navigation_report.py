@@ -121,12 +121,60 @@ def main():
     lines += ["## Hand-overs on landmark_sequence (ml)", "",
               table([[str(h["frame"]), f"{h['from'][0]}-{h['from'][1]}", f"{h['to'][0]}-{h['to'][1]}"]
                      for h in ls_sum["handovers"]], ["frame", "from pair", "to pair"]), ""]
-    lines += issue13_section(W)
+    lines += issue13_section(W, previous_acceptance(args.out))
+    lines += fields_section(W)
     with open(args.out, "w") as f:
         f.write("\n".join(lines))
 
 
-def issue13_section(W):
+def previous_acceptance(path):
+    """{(scenario, --window): (pose RMS cm, heading RMS deg)} from the issue 13 table of the report this
+    run replaces, shown beside the new figures."""
+    figures, inside, header = {}, False, []
+    if not os.path.exists(path):
+        return figures
+    for line in open(path):
+        if line.startswith("## "):
+            inside = line.startswith("## Acceptance (issue 13)")
+            continue
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if inside and line.startswith("| scenario"):
+            header = cells
+        elif inside and header and line.startswith("| ") and len(cells) == len(header):
+            figures[(cells[0].split(" ")[0], cells[1])] = (cells[header.index("pose RMS cm")],
+                                                           cells[header.index("heading RMS deg")])
+    return figures
+
+
+def fields_section(W):
+    """--fields on the interlaced scenarios (30_navigation.sh's fields/ runs; frame = the acceptance runs)."""
+    root = os.path.join(W, "fields")
+    if not os.path.isdir(root):
+        return []
+    rows = []
+    for s in sorted(os.listdir(root)):
+        for window in ("default", "16"):
+            for fields in ("frame", "single", "both"):
+                run_dir = os.path.join(W, "acceptance", s, window) if fields == "frame" else \
+                    os.path.join(root, s, f"{window}_{fields}")
+                if not os.path.exists(os.path.join(run_dir, "poses.csv")):
+                    continue
+                m = acceptance.evaluate(os.path.join(W, "seq", s), run_dir)
+                fps = json.load(open(os.path.join(run_dir, "summary.json")))["fps"]
+                rows.append([s, "auto (default)" if window == "default" else "16", fields,
+                             fmt(m["fix_ratio_two_usable"], 4), fmt(m["pos_rms_cm"]), fmt(m["heading_rms_deg"], 3),
+                             fmt(fps, 0)])
+    return ["## Field-based vs frame-based processing (issue 13), interlaced scenarios, FMEPF-100, ml", "",
+            "`omninav run --fields` (docs/conventions.md, host_ref/navigator/interlace_fields.hpp): `frame` the",
+            "woven frame (the default); `single` the first field alone, its missing rows interpolated (its pose",
+            "is that field's, 10 ms before the frame's truth, which is at the midpoint of the two fields);",
+            "`both` each field in turn, the frame's pose the mean of the two field poses. Columns as in the",
+            "acceptance table; fps counts frames (with `both`, two navigator steps per frame).", "",
+            table(rows, ["scenario", "--window", "--fields", "fix ratio (>= 2 usable)", "pose RMS cm",
+                         "heading RMS deg", "fps"]), ""]
+
+
+def issue13_section(W, previous):
     """Every built-in scenario, default options (--window auto) and --window 16 (30_navigation.sh's acceptance/ runs)."""
     root = os.path.join(W, "acceptance")
     if not os.path.isdir(root):
@@ -141,9 +189,12 @@ def issue13_section(W):
             ok = acceptance.passes(m)
             verdicts.setdefault(window, []).append(ok)
             fps = json.load(open(os.path.join(run_dir, "summary.json")))["fps"]
-            rows.append([s, "auto (default)" if window == "default" else "16", str(m["frames_two_usable"]),
-                         fmt(m["fix_ratio_two_usable"], 4), fmt(m["pos_rms_cm"]), fmt(m["heading_rms_deg"], 3),
-                         fmt(fps, 0), verdict(ok)])
+            calibrated = os.path.exists(os.path.join(root, s, "calibrated.yaml"))
+            window_cell = "auto (default)" if window == "default" else "16"
+            prev_pos, prev_head = previous.get((s, window_cell), ("-", "-"))
+            rows.append([s + (" (calibrated camera)" if calibrated else ""), window_cell, str(m["frames_two_usable"]),
+                         fmt(m["fix_ratio_two_usable"], 4), fmt(m["pos_rms_cm"]), prev_pos,
+                         fmt(m["heading_rms_deg"], 3), prev_head, fmt(fps, 0), verdict(ok)])
     out = ["## Acceptance (issue 13): every built-in scenario, FMEPF-100, ml", "",
            "Asked: fixes on >= 99% of the frames where at least two landmarks are in view, uncovered and in the",
            f"usable area (omega <= {acceptance.USABLE_OMEGA_DEG:.0f} deg), pose RMS <= 1 cm, heading RMS <= 0.2 deg, with",
@@ -151,11 +202,14 @@ def issue13_section(W):
            "tests and the camera's chroma delay of multi_landmark_tracker.hpp). `--window 16` is the fixed window the",
            "firmware still runs (it has no auto yet), shown beside it (navigation_acceptance.py computes the columns).",
            "Every tracker's box goes through the same validity test (validated_tracker.hpp: colour score against",
-           "the model, box inside the frame) and, with auto, the colour-class test. calibration_drive's camera.yaml",
-           "is on purpose the nominal, miscalibrated camera (issue 15): its row measures the miscalibration;",
-           "reports/calibration.md has the navigator with the calibrated camera.", "",
-           table(rows, ["scenario", "--window", "frames with >= 2 usable", "fix ratio there", "pose RMS cm",
-                        "heading RMS deg", "fps", "verdict"]), ""]
+           "the model, box inside the frame) and, with auto, the colour-class test. calibration_drive is the drive",
+           "a user calibrates the camera from: its camera.yaml is on purpose the nominal, miscalibrated camera",
+           "(issue 15), and what a user runs with afterwards is `omninav calibrate drive`'s output, so its runs",
+           "here use that (`(calibrated camera)`; reports/calibration.md has the nominal camera beside it).", "",
+           "`prev`: the figures this table had before this regeneration (calibration_drive's then with its",
+           "nominal camera).", "",
+           table(rows, ["scenario", "--window", "frames with >= 2 usable", "fix ratio there", "pose RMS cm", "prev",
+                        "heading RMS deg", "prev", "fps", "verdict"]), ""]
     for window, oks in sorted(verdicts.items()):
         out += [f"- `--window {'auto` (default)' if window == 'default' else '16`'}: {sum(oks)} of {len(oks)} scenarios pass."]
     return out + [""]
