@@ -141,8 +141,9 @@ def main():
     ap.add_argument("--scenarios", nargs="+", required=True)
     ap.add_argument("--trackers", nargs="+", required=True)
     ap.add_argument("--real-footage", help="Markdown section from real_footage.py, put in as it is")
+    ap.add_argument("--previous", help="the report whose figures the prev columns show (default: --out as it is)")
     args = ap.parse_args()
-    previous = previous_figures(args.out)
+    previous = previous_figures(args.previous or args.out)
 
     results = {}
     for s in args.scenarios:
@@ -178,6 +179,11 @@ def main():
         "",
         "paper_table2 is 8 static poses of 5 frames each with a jump between them: every jump sends every",
         "tracker back to recognition, which then dominates the frame time of all trackers alike.",
+        "",
+        "With --window auto a valid track's centre is the mean-shifted centroid of its colour class's members",
+        "in the window (multi_landmark_tracker.hpp class_centroid), whichever tracker holds the window: the",
+        "trackers then differ in where the window is and when it is valid (losses, precision, fix ratio, fps),",
+        "and their centre errors on the frames they track mostly coincide.",
         "",
         "`prev` columns: the figures this report had before this regeneration (same scenario and tracker",
         "name; `-` where it had none): then every tracker ran at --window 16 and the OpenCV baselines",
