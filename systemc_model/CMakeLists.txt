@@ -17,6 +17,7 @@ if(OMNINAV_SC_SOURCES)
   # The kernel and libm calls of the firmware are charged by wrappers (kernel_call_charges.cpp,
   # libm_call_charges.cpp) that then call the real function.
   foreach(symbol hist_uv_uyvy bhattacharyya_q15 roi_match particle_weights resample_q31 propagate_cv fmepf_model_q15
+          class_map_uyvy box_counts_rows
           sqrt sqrtf sin cos tan atan2 exp log fmod floor ceil)
     target_link_options(omninav_sc INTERFACE "LINKER:--wrap=${symbol}")
   endforeach()

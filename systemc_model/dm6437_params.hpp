@@ -87,8 +87,8 @@ namespace omninav::sc {
   X(other_reform_cycles_per_particle, 50.0, "cycles", "count of fw_fmepf.c reform_around + particle_squared_distances_cn + distance_weights_cn (integer): x, y -> Q16.16 (~66 ops), d^2 in UQ23.8 and the nearest (~22 ops), the weight to Q31 and back (~63 ops), a table look-up, a product per particle: ~150 ops, ~3 a cycle") \
   X(other_resampling_cycles_per_particle, 14.0, "cycles", "count of resample's gather of 4 arrays + the particle copy") \
   X(double_ops_per_libm_call, 10.0, "ops", "count of fw_ml.c project()/unproject(): ~40 double ops around its 4 libm calls; charged per libm call the firmware makes") \
-  X(other_recognition_cycles_per_sample, 12.0, "cycles", "count of fw_class_map / fw_recognize: a coarse sample loaded and tested against the class boxes") \
-  X(other_recognition_cycles_per_window, 400.0, "cycles", "count of fw_recognize: a fine window's bookkeeping around its histogram kernel") \
+  X(other_recognition_cycles_per_visit, 3.0, "cycles", "count of fw_feature_shift.c's C over the class map (the kernels build the map and its count table): per mask pixel or box position its centroid rescans (a byte load, two predicated integer adds), best-box scan (4 table loads, 3 adds, a compare and select) and suppression visit, ~9 ops at ~3 a cycle") \
+  X(other_recognition_cycles_per_window, 400.0, "cycles", "count of fw_feature_shift.c: a detection's bookkeeping (its centroid, moments and extent, the sort)") \
   X(localize_double_ops_per_landmark, 60.0, "ops", "count of fw_ml.c outside the iterations: measurement and closed-form seed per landmark") \
   X(localize_double_ops_per_evaluation, 140.0, "ops", "count of fw_ml.c project_with_jacobian + linearize per landmark and pose: projection ~35, analytic Jacobian ~50, normal equations ~55 (its sqrt and atan2 are charged as calls)") \
   X(frame_loop_double_ops, 60.0, "ops", "count of fw_frame_loop.c per frame: usable() per track, implausible_jump, Q8 <-> double conversions") \

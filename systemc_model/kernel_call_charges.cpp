@@ -13,6 +13,7 @@
 //             rts_sqrt_cycles or rts_trig_cycles (dm6437_params.hpp, ASSUMPTIONs)
 // Outside the firmware (model code on the same thread, or no firmware core) nothing is charged.
 #include "dsp_kernels/cycle_model/fmepf_plans.h"
+#include "dsp_kernels/cycle_model/recognition_plans.h"
 #include "dsp_kernels/fmepf/bhattacharyya.h"
 #include "dsp_kernels/fmepf/fmepf_model.h"
 #include "dsp_kernels/fmepf/hist_uv_uyvy.h"
@@ -20,6 +21,8 @@
 #include "dsp_kernels/fmepf/propagate_cv.h"
 #include "dsp_kernels/fmepf/resample_q31.h"
 #include "dsp_kernels/fmepf/roi_match.h"
+#include "dsp_kernels/recognition/box_counts.h"
+#include "dsp_kernels/recognition/class_map_uyvy.h"
 #include "systemc_model/firmware_core.hpp"
 
 namespace {
@@ -62,6 +65,34 @@ int __real_particle_weights(const int16_t*, int, int, uint32_t*);
 int __real_resample_q31(const uint32_t*, int, const uint16_t*, int, uint16_t*);
 int __real_propagate_cv(int32_t*, int32_t*, int32_t*, int32_t*, int, int, int, uint32_t*);
 void __real_fmepf_model_q15(const float*, int, int16_t*);
+int __real_class_map_uyvy(const uint8_t*, int, int, int, int, int, const uint8_t*, uint8_t*, int);
+int __real_box_counts_rows(const uint8_t*, int, int, int, int, int32_t*, int);
+
+// The recognizer's kernels (fw_feature_shift.c): the frame rows they read (the L2 band the
+// firmware EDMA'd, or the DDR2 frame), the map rows and the table rows above.
+int __wrap_class_map_uyvy(const uint8_t* uyvy, int stride, int x0, int y0, int w, int h, const uint8_t* box,
+                          uint8_t* mask, int mask_stride) {
+  if (FirmwareCore* core = charging(); core != nullptr && class_map_uyvy_check(x0, y0, w, h, mask_stride) == 0) {
+    c64x_kernel_plan plan;
+    cm_class_map_uyvy_plan(x0, static_cast<unsigned>(w), static_cast<unsigned>(h), &plan);
+    core->charge_kernel("class_map_uyvy", plan_cycles(plan),
+                        {{uyvy + static_cast<long>(y0) * stride + 2L * (x0 & ~1), static_cast<size_t>(h) * stride}});
+  }
+  return nested([&] { return __real_class_map_uyvy(uyvy, stride, x0, y0, w, h, box, mask, mask_stride); });
+}
+
+int __wrap_box_counts_rows(const uint8_t* map, int map_stride, int w, int y_from, int y_to, int32_t* counts,
+                           int counts_stride) {
+  if (FirmwareCore* core = charging(); core != nullptr && box_counts_rows_check(w, y_from, y_to, counts_stride) == 0) {
+    c64x_kernel_plan plan;
+    const auto rows = static_cast<size_t>(y_to - y_from);
+    cm_box_counts_rows_plan(static_cast<unsigned>(w), static_cast<unsigned>(rows), &plan);
+    core->charge_kernel("box_counts_rows", plan_cycles(plan),
+                        {{map + static_cast<long>(y_from) * map_stride, rows * map_stride},
+                         {counts + static_cast<long>(y_from) * counts_stride, (rows + 1) * counts_stride * sizeof(int32_t)}});
+  }
+  return nested([&] { return __real_box_counts_rows(map, map_stride, w, y_from, y_to, counts, counts_stride); });
+}
 
 int __wrap_hist_uv_uyvy(const uint8_t* uyvy, int stride, int x0, int y0, int w, int h, int bin_shift, uint16_t* hist,
                         uint16_t* scratch) {

@@ -20,8 +20,8 @@ double other_code_cycles(const Dm6437Params& p, const fw_tracker_tuning& tuning,
                          uint32_t size) {
   const double n = tuning.particles;
   switch (kind) {
-    case HAL_WORK_RECOGNITION:  // items = coarse samples scanned, size = fine windows matched
-      return p.other_step_cycles + items * p.other_recognition_cycles_per_sample +
+    case HAL_WORK_RECOGNITION:  // items = mask pixels and box positions the C visits, size = detections
+      return p.other_step_cycles + items * p.other_recognition_cycles_per_visit +
              size * p.other_recognition_cycles_per_window;
     case HAL_WORK_PROPAGATION:
       return p.other_step_cycles + 3.0 * p.other_isqrt_cycles +

@@ -2,25 +2,26 @@
 
 #include <math.h>
 
-void fw_blob_moments_clear(fw_blob_moments *m) { m->n = m->sx = m->sy = m->sxx = m->syy = m->sxy = 0.0; }
+void fw_blob_moments_clear(fw_blob_moments *m) { m->n = m->sx = m->sy = m->sxx = m->syy = m->sxy = 0; }
 
-void fw_blob_moments_add(fw_blob_moments *m, double dx, double dy) {
-  m->n += 1.0;
+void fw_blob_moments_add(fw_blob_moments *m, int dx, int dy) {
+  m->n += 1;
   m->sx += dx;
   m->sy += dy;
-  m->sxx += dx * dx;
-  m->syy += dy * dy;
-  m->sxy += dx * dy;
+  m->sxx += (int64_t)dx * dx;
+  m->syy += (int64_t)dy * dy;
+  m->sxy += (int64_t)dx * dy;
 }
 
 double fw_blob_major_extent(const fw_blob_moments *m) {
+  const double n = (double)m->n;
   double mx, my, cxx, cyy, cxy, half_trace, det_part, lambda;
-  if (m->n < 2.0) return 0.0;
-  mx = m->sx / m->n;
-  my = m->sy / m->n;
-  cxx = m->sxx / m->n - mx * mx;
-  cyy = m->syy / m->n - my * my;
-  cxy = m->sxy / m->n - mx * my;
+  if (m->n < 2) return 0.0;
+  mx = (double)m->sx / n;
+  my = (double)m->sy / n;
+  cxx = (double)m->sxx / n - mx * mx;
+  cyy = (double)m->syy / n - my * my;
+  cxy = (double)m->sxy / n - mx * my;
   /* the larger eigenvalue of [[cxx, cxy], [cxy, cyy]] */
   half_trace = 0.5 * (cxx + cyy);
   det_part = sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);

@@ -6,16 +6,20 @@
 #ifndef OMNINAV_FIRMWARE_FW_BLOB_MOMENTS_H
 #define OMNINAV_FIRMWARE_FW_BLOB_MOMENTS_H
 
+#include <stdint.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
+/* Integer sums of integer offsets: the reference's double sums to the bit (every partial sum is an
+ * integer far below 2^53), without a run-time-support double operation per pixel. */
 typedef struct fw_blob_moments {
-  double n, sx, sy, sxx, syy, sxy; /* offsets from the scanned rectangle's corner keep them small */
+  int64_t n, sx, sy, sxx, syy, sxy; /* offsets from the scanned rectangle's corner keep them small */
 } fw_blob_moments;
 
 void fw_blob_moments_clear(fw_blob_moments *m);
-void fw_blob_moments_add(fw_blob_moments *m, double dx, double dy);
+void fw_blob_moments_add(fw_blob_moments *m, int dx, int dy);
 /* 0 below 2 members. */
 double fw_blob_major_extent(const fw_blob_moments *m);
 

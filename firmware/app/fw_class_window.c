@@ -52,7 +52,8 @@ void fw_class_centroid(const hal_frame *f, const fw_color_box *box, int side, do
   int i;
   for (i = 0; i < TUNING_RECOGNIZER_MEAN_SHIFT_ITERATIONS; ++i) {
     const fw_rect r = fw_rect_intersect(fw_class_window_at(u, v, side), area);
-    double sx = 0.0, sy = 0.0, nu, nv;
+    int64_t sx = 0, sy = 0; /* integer sums: the reference's double ones exactly (fw_blob_moments.h) */
+    double nu, nv;
     int n = 0, x, y, settled;
     for (y = r.y; y < r.y + r.h; ++y) {
       int row_n = 0;
@@ -62,11 +63,11 @@ void fw_class_centroid(const hal_frame *f, const fw_color_box *box, int side, do
           ++row_n;
         }
       n += row_n;
-      sy += (double)row_n * y;
+      sy += (int64_t)row_n * y;
     }
     if (n == 0) break;
-    nu = sx / n;
-    nv = sy / n;
+    nu = (double)sx / n;
+    nv = (double)sy / n;
     settled = sqrt((nu - u) * (nu - u) + (nv - v) * (nv - v)) < 0.05;
     u = nu;
     v = nv;

@@ -1,6 +1,9 @@
 #include "firmware/app/fw_feature_shift.h"
 
+#include "dsp_kernels/recognition/box_counts.h"
+#include "dsp_kernels/recognition/class_map_uyvy.h"
 #include "firmware/app/fw_blob_moments.h"
+#include "firmware/app/fw_dma.h"
 #include "firmware/app/fw_round.h"
 #include "tuning/omninav_tuning.h"
 
@@ -52,76 +55,88 @@ static fw_rect square_at(double cu, double cv, double side) {
 typedef struct membership {
   fw_rect area;
   int stale_from_row; /* first mask row changed since the count table was summed; -1: never summed */
+  uint32_t visited;   /* mask pixels and box positions the C below has read or written */
 } membership;
 
 static uint8_t *mask_row(const membership *m, int y) { return fw_ddr2_mask + (long)y * m->area.w; }
 static int32_t *count_row(const membership *m, int y) { return fw_ddr2_counts + (long)y * (m->area.w + 1); }
 
-static void build_mask(membership *m, const hal_frame *f, const fw_color_box *box, int tolerance) {
-  uint8_t in_u[256], in_v[256];
-  int level, y;
-  for (level = 0; level < 256; ++level) {
-    in_u[level] = (uint8_t)(level >= box->u_lo - tolerance && level <= box->u_hi + tolerance);
-    in_v[level] = (uint8_t)(level >= box->v_lo - tolerance && level <= box->v_hi + tolerance);
-  }
-  for (y = 0; y < m->area.h; ++y) {
-    const uint8_t *in = f->uyvy + (long)(m->area.y + y) * f->pitch_bytes;
-    uint8_t *out = mask_row(m, y);
-    const int x_end = m->area.x + m->area.w;
-    int x = m->area.x;
-    if (x & 1) {
-      out[0] = (uint8_t)(in_u[in[4 * (x / 2)]] & in_v[in[4 * (x / 2) + 2]]);
-      ++x;
+static uint8_t clamp_level(int level) { return (uint8_t)(level < 0 ? 0 : level > 255 ? 255 : level); }
+
+/* The class map of the area (class_membership.cpp's mask) by class_map_uyvy: the box widened by
+ * `tolerance` and clamped to 0..255 is the same member test as the reference's per-level look-up.
+ * The area's rows come into l2 by EDMA in bands of as many whole rows as fit, from the even pixel
+ * at or left of the area (the copy starts on a UYVY pair); without l2 the kernel reads DDR2. */
+static void build_mask(membership *m, const hal_frame *f, const fw_color_box *box, int tolerance, uint8_t *l2,
+                       uint32_t l2_bytes) {
+  const int bx = m->area.x & ~1, bw = (m->area.x + m->area.w - bx + 1) & ~1;
+  const int band = l2 && bx + bw <= f->width ? (int)(l2_bytes / (uint32_t)(2 * bw)) : 0;
+  uint8_t bounds[4];
+  int y;
+  bounds[0] = clamp_level(box->u_lo - tolerance);
+  bounds[1] = clamp_level(box->u_hi + tolerance);
+  bounds[2] = clamp_level(box->v_lo - tolerance);
+  bounds[3] = clamp_level(box->v_hi + tolerance);
+  if (band < 1) {
+    (void)class_map_uyvy(f->uyvy, (int)f->pitch_bytes, m->area.x, m->area.y, m->area.w, m->area.h, bounds,
+                         fw_ddr2_mask, m->area.w); /* the area lies in the frame: cannot fail */
+  } else {
+    for (y = 0; y < m->area.h; y += band) {
+      const int rows = y + band <= m->area.h ? band : m->area.h - y;
+      fw_dma_rect(0, f, bx, m->area.y + y, bw, rows, l2);
+      hal_edma_wait(0);
+      (void)class_map_uyvy(l2, 2 * bw, m->area.x - bx, 0, m->area.w, rows, bounds, mask_row(m, y), m->area.w);
     }
-    for (; x + 1 < x_end; x += 2) {
-      const uint8_t member = (uint8_t)(in_u[in[4 * (x / 2)]] & in_v[in[4 * (x / 2) + 2]]);
-      out[x - m->area.x] = out[x - m->area.x + 1] = member;
-    }
-    if (x < x_end) out[x - m->area.x] = (uint8_t)(in_u[in[4 * (x / 2)]] & in_v[in[4 * (x / 2) + 2]]);
   }
   m->stale_from_row = -1;
+  m->visited = 0;
 }
 
-/* Member count and centroid over a rectangle by a rescan; *cu, *cv unchanged when the count is 0. */
-static int centroid(const membership *m, fw_rect rect, double *cu, double *cv) {
+/* Member count and centroid over a rectangle by a rescan; *cu, *cv unchanged when the count is 0.
+ * The coordinate sums are integers (the reference's double sums of integers, exact below 2^53:
+ * the same values without a run-time-support double add per member). A row the count table (where
+ * it is current) says holds no member of the rectangle is passed over: it adds nothing. */
+static int centroid(membership *m, fw_rect rect, double *cu, double *cv) {
   const fw_rect r = fw_rect_intersect(rect, m->area);
-  double sx = 0.0, sy = 0.0;
+  const int summed = m->stale_from_row; /* table rows 0..summed are current (-1: none is) */
+  const int lx = r.x - m->area.x;
+  int64_t sx = 0, sy = 0;
   int n = 0, x, y;
   for (y = r.y; y < r.y + r.h; ++y) {
-    const uint8_t *row = mask_row(m, y - m->area.y);
+    const int ly = y - m->area.y;
+    const uint8_t *row = mask_row(m, ly);
     int row_n = 0;
+    if (ly + 1 <= summed) {
+      const int32_t *above = count_row(m, ly), *below = count_row(m, ly + 1);
+      ++m->visited;
+      if (below[lx + r.w] - below[lx] - above[lx + r.w] + above[lx] == 0) continue;
+    }
+    m->visited += (uint32_t)r.w;
     for (x = r.x; x < r.x + r.w; ++x)
       if (row[x - m->area.x]) {
         sx += x;
         ++row_n;
       }
     n += row_n;
-    sy += (double)row_n * y;
+    sy += (int64_t)row_n * y;
   }
   if (n > 0) {
-    *cu = sx / n;
-    *cv = sy / n;
+    *cu = (double)sx / n;
+    *cv = (double)sy / n;
   }
   return n;
 }
 
+/* The table rows below the first changed mask row, by box_counts_rows (row 0 is all zero). */
 static void bring_counts_up_to_date(membership *m) {
-  int y, x;
+  int x;
   if (m->stale_from_row < 0) {
     for (x = 0; x <= m->area.w; ++x) count_row(m, 0)[x] = 0;
     m->stale_from_row = 0;
   }
-  for (y = m->stale_from_row; y < m->area.h; ++y) {
-    const uint8_t *row = mask_row(m, y);
-    const int32_t *above = count_row(m, y);
-    int32_t *here = count_row(m, y + 1);
-    int32_t n = 0;
-    here[0] = 0;
-    for (x = 0; x < m->area.w; ++x) {
-      n += row[x];
-      here[x + 1] = above[x + 1] + n;
-    }
-  }
+  if (m->stale_from_row < m->area.h)
+    (void)box_counts_rows(fw_ddr2_mask, m->area.w, m->area.w, m->stale_from_row, m->area.h, fw_ddr2_counts,
+                          m->area.w + 1); /* sizes within the frame's: cannot fail */
   m->stale_from_row = m->area.h;
 }
 
@@ -136,11 +151,12 @@ static int count(membership *m, fw_rect rect) {
 }
 
 /* Length of the members of `rect` along their major axis (class_membership.cpp, major_extent). */
-static double major_extent(const membership *m, fw_rect rect) {
+static double major_extent(membership *m, fw_rect rect) {
   const fw_rect r = fw_rect_intersect(rect, m->area);
   fw_blob_moments moments;
   int x, y;
   fw_blob_moments_clear(&moments);
+  m->visited += (uint32_t)(r.w * r.h);
   for (y = r.y; y < r.y + r.h; ++y) {
     const uint8_t *row = mask_row(m, y - m->area.y);
     for (x = r.x; x < r.x + r.w; ++x)
@@ -149,15 +165,21 @@ static double major_extent(const membership *m, fw_rect rect) {
   return fw_blob_major_extent(&moments);
 }
 
-/* Centre of the window-sized box with the most members in `region` (first in row-major order). */
+/* Centre of the window-sized box with the most members in `region` (first in row-major order).
+ * A row of positions whose band of `window` mask rows holds no more members than the best so far
+ * cannot hold a better box (only a larger count replaces the best): it is passed over on one table
+ * look-up, so the result is the full scan's. */
 static int best_box_centre(membership *m, fw_rect region_in, int window, double *cu, double *cv) {
   const fw_rect region = fw_rect_intersect(region_in, m->area);
   int best = 0, bx = 0, by = 0, x, y;
   if (region.w < window || region.h < window) return centroid(m, region, cu, cv) > 0;
-  bring_counts_up_to_date(m);
+  if (count(m, region) == 0) return 0; /* no member: no box has one (brings the table up to date) */
   for (y = 0; y + window <= region.h; ++y) {
     const int32_t *top = count_row(m, region.y - m->area.y + y) + (region.x - m->area.x);
     const int32_t *bottom = count_row(m, region.y - m->area.y + y + window) + (region.x - m->area.x);
+    ++m->visited;
+    if (bottom[region.w] - bottom[0] - top[region.w] + top[0] <= best) continue;
+    m->visited += (uint32_t)(region.w - window + 1);
     for (x = 0; x + window <= region.w; ++x) {
       const int n = bottom[x + window] - bottom[x] - top[x + window] + top[x];
       if (n > best) {
@@ -177,6 +199,7 @@ static void suppress(membership *m, fw_rect rect) {
   const fw_rect r = fw_rect_intersect(rect, m->area);
   int y;
   if (r.w <= 0 || r.h <= 0) return;
+  m->visited += (uint32_t)(r.w * r.h);
   for (y = r.y; y < r.y + r.h; ++y) memset(mask_row(m, y - m->area.y) + (r.x - m->area.x), 0, (size_t)r.w);
   if (m->stale_from_row >= 0) m->stale_from_row = imin(m->stale_from_row, r.y - m->area.y);
 }
@@ -192,6 +215,7 @@ static int fill_blob(membership *m, int x, int y) {
     const int px = (int)(p % (uint32_t)m->area.w), py = (int)(p / (uint32_t)m->area.w);
     int dx, dy;
     if (py < min_y) min_y = py;
+    m->visited += 9u;
     for (dy = -1; dy <= 1; ++dy)
       for (dx = -1; dx <= 1; ++dx) {
         const int nx = px + dx, ny = py + dy;
@@ -208,6 +232,7 @@ static void suppress_blobs(membership *m, fw_rect rect) {
   int x, y;
   r.x -= m->area.x;
   r.y -= m->area.y;
+  m->visited += (uint32_t)(r.w * r.h);
   for (y = r.y; y < r.y + r.h; ++y)
     for (x = r.x; x < r.x + r.w; ++x) {
       int top_row;
@@ -223,7 +248,8 @@ static void suppress_blobs(membership *m, fw_rect rect) {
 #define OVERFLOW_FILL 0.5
 
 int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int window_px, int max_window_px,
-                            double centre_u, double centre_v, fw_rect area, fw_blob found[FW_RECOGNIZER_MAX_DETECTIONS]) {
+                            double centre_u, double centre_v, fw_rect area, uint8_t *l2, uint32_t l2_bytes,
+                            fw_blob found[FW_RECOGNIZER_MAX_DETECTIONS]) {
   static membership m; /* off the stack */
   fw_rect frame_rect, image;
   const double base_window = window_px;
@@ -238,7 +264,7 @@ int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int w
   m.area = fw_rect_intersect(area, frame_rect);
   image = m.area;
   if (image.w < window_px || image.h < window_px) return 0;
-  build_mask(&m, f, color, TUNING_RECOGNIZER_BOX_TOLERANCE);
+  build_mask(&m, f, color, TUNING_RECOGNIZER_BOX_TOLERANCE, l2, l2_bytes);
   whole_side = 2.0 * imax(image.w, image.h); /* covers the area from anywhere */
   for (d = 0; d < TUNING_RECOGNIZER_MAX_DETECTIONS_PER_CLASS && n < FW_RECOGNIZER_MAX_DETECTIONS; ++d) {
     double side = TUNING_RECOGNIZER_INITIAL_REGION_FRACTION * imin(f->width, f->height);
@@ -247,6 +273,7 @@ int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int w
     int accepted = 0, rejected = 0;
     fw_blob det;
     memset(&det, 0, sizeof det);
+    if (count(&m, image) == 0) break; /* no member left: the search below could only end empty */
     (void)centroid(&m, region, &cu, &cv); /* Step 1 */
     for (;;) {
       double su, sv, unused_u, unused_v, fill, judged_window;
@@ -317,6 +344,6 @@ int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int w
     for (j = i; j > 0 && found[j - 1].score < b.score; --j) found[j] = found[j - 1];
     found[j] = b;
   }
-  hal_work_done(HAL_WORK_RECOGNITION, (uint32_t)image.w * (uint32_t)image.h, (uint32_t)n);
+  hal_work_done(HAL_WORK_RECOGNITION, m.visited, (uint32_t)n);
   return n;
 }

@@ -6,8 +6,11 @@
  *
  * Memory: the class mask (1 byte per pixel of the searched area) and its summed-area count table
  * (int32) of a whole PAL frame are 0.4 MB and 1.7 MB: they live in DDR2 (section .ddr2data,
- * symbols fw_ddr2_*), as does the blob fill's stack; the mask is built by the CPU reading the
- * frame (one test per UYVY pair). Static memory only; limits FW_FRAME_MAX_W x FW_FRAME_MAX_H and
+ * symbols fw_ddr2_*), as does the blob fill's stack. The mask is built by the class_map_uyvy kernel
+ * (dsp_kernels/recognition/) on bands of frame rows EDMA'd into L2 (the tracker's ROI buffer, idle
+ * while recognition runs), the count table by box_counts_rows from the first changed row down; the
+ * rest (centroid rescans, the best-box scan, suppression) is C over the mask, its visited pixels and
+ * positions counted for the budget (hal_work_done's items). Static memory only; limits FW_FRAME_MAX_W x FW_FRAME_MAX_H and
  * FW_RECOGNIZER_MAX_DETECTIONS. */
 #ifndef OMNINAV_FIRMWARE_FW_FEATURE_SHIFT_H
 #define OMNINAV_FIRMWARE_FW_FEATURE_SHIFT_H
@@ -38,13 +41,15 @@ typedef struct fw_blob {
 } fw_blob;
 
 /* Every blob of colour class `color` found in `area` (clipped to the frame), best score first,
- * starting Step 1 at (centre_u, centre_v); window_px the target window side. max_window_px >
+ * starting Step 1 at (centre_u, centre_v); window_px the target window side. l2 (l2_bytes, 8-byte
+ * aligned; may be null: the frame is then read in DDR2) receives bands of the area's frame rows by
+ * EDMA (channel 0) for the class map kernel. max_window_px >
  * window_px: landmarks of any apparent size (the reference's RecognizerConfig::max_window_px) -
  * Step 2 doubles the window, up to this side, while a candidate with enough members is not
  * compact, and a blob that still fills half of the largest window is a large patch. Returns the
  * count. */
 int fw_feature_shift_detect(const hal_frame *frame, const fw_color_box *color, int window_px, int max_window_px,
-                            double centre_u, double centre_v, fw_rect area,
+                            double centre_u, double centre_v, fw_rect area, uint8_t *l2, uint32_t l2_bytes,
                             fw_blob found[FW_RECOGNIZER_MAX_DETECTIONS]);
 
 #ifdef __cplusplus

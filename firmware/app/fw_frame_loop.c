@@ -347,7 +347,8 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
   /* auto_window: from TUNING_WINDOW_START_PX, doubled while a blob overflows it (window_size_rule.h) */
   n = (unsigned)fw_feature_shift_detect(frame, &fw_config.colors[colour],
                                         auto_window() ? TUNING_WINDOW_START_PX : fw_config.tuning.roi_px,
-                                        auto_window() ? TUNING_WINDOW_MAX_PX : 0, cu, cv, area, fw_blobs);
+                                        auto_window() ? TUNING_WINDOW_MAX_PX : 0, cu, cv, area, fw_roi_buffer,
+                                        FW_SEARCH_BYTES, fw_blobs);
   for (k = 0; k < n; ++k) {
     fw_found_list[k].u = fw_blobs[k].u;
     fw_found_list[k].v = fw_blobs[k].v;

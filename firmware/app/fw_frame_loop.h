@@ -8,7 +8,8 @@
  *      fixed-point kernels); a track leaving the usable area is `outside`, a failed match
  *      `occluded` and back to recognition in the same frame; two tracks of one colour on one blob:
  *      the one nearer its prediction keeps it
- *   4. recognition (fw_recognize.h, on a coarse view of the frame copied into L2) for every
+ *   4. recognition (fw_feature_shift.h: region of feature shift, the class map built by its kernel on
+ *      bands of frame rows EDMA'd into the ROI buffer, idle between tracks) for every
  *      landmark without a track that the prediction does not put outside the usable area; a
  *      detection goes to the landmark whose predicted pixel is nearest (within the identity gate),
  *      or without a prediction to the landmark seen nearest it; up to FW_MAX_TRACKS at once

@@ -3,7 +3,7 @@
  *                   #pragma DATA_ALIGN (the TI pragma names the symbol, so it is written beside
  *                   each buffer, under #ifdef __TI_COMPILER_VERSION__).
  * Section names used by those pragmas, placed by firmware/ti/dm6437.cmd:
- *   .l2buf   EDMA-filled L2 SRAM buffers (search windows, coarse view)
+ *   .l2buf   EDMA-filled L2 SRAM buffers (the ROI window; recognition's frame-row bands)
  *   .l2data  hot state in L2 SRAM (tracks, particles, kernel scratch)
  */
 #ifndef OMNINAV_FIRMWARE_FW_PLATFORM_H

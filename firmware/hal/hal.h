@@ -81,7 +81,7 @@ void hal_cache_invalidate(const void *address, size_t bytes);
 
 /* The kind of work the firmware has just finished; items and size say how much (see each). */
 typedef enum hal_work {
-  HAL_WORK_RECOGNITION = 0, /* items = coarse samples scanned, size = fine windows matched */
+  HAL_WORK_RECOGNITION = 0, /* items = mask pixels and box positions the C visits, size = detections */
   HAL_WORK_PROPAGATION,     /* items = particles */
   HAL_WORK_WEIGHTING,       /* items = particles, size = ROI pixels per particle histogram */
   HAL_WORK_ROI_MATCH,       /* items = window positions tried, size = ROI pixels */

@@ -40,6 +40,10 @@ set(OMNINAV_DM6437_SOURCES
   dsp_kernels/measurement/distance_weights_cn.c
   dsp_kernels/measurement/particle_moments_cn.c
   dsp_kernels/measurement/weighted_centroid_cn.c
+  dsp_kernels/recognition/box_counts.c
+  dsp_kernels/recognition/box_counts_cn.c
+  dsp_kernels/recognition/class_map_uyvy.c
+  dsp_kernels/recognition/class_map_uyvy_cn.c
 )
 list(TRANSFORM OMNINAV_DM6437_SOURCES PREPEND "${OMNINAV_ROOT}/")
 

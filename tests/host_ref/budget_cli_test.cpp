@@ -76,7 +76,12 @@ TEST_F(BudgetCli, TheModelsUartBytesAreTheHostBuildsAndEveryFrameIsBudgeted) {
   // (it spun ~1330 us per frame before): no UART wait in the frame.
   EXPECT_FALSE(steady["stalls_us"].contains("poll_uart")) << steady["stalls_us"].dump();
   EXPECT_EQ(b["worst_frame"]["frame"], 0);
-  EXPECT_NE(b["worst_frame"]["why"].get<std::string>().find("recognition"), std::string::npos);
+  // the first recognition: its kernels (class map, count table) and the EDMA of the frame's rows
+  EXPECT_NE(b["worst_frame"]["work"], "tracking");
+  const std::string why = b["worst_frame"]["why"].get<std::string>();
+  EXPECT_TRUE(why.find("box_counts_rows") != std::string::npos || why.find("class_map_uyvy") != std::string::npos ||
+              why.find("recognition") != std::string::npos)
+      << why;
   // The firmware's double code is charged call by call (no FPU on the C64x+).
   EXPECT_GT(b["libm_calls"]["sin"].get<int>(), 0);
   EXPECT_TRUE(fs::exists(scratch_ + "/model/trace.json"));

@@ -65,9 +65,11 @@ TEST_F(FirmwareOnIss, TheMachineCodesUartBytesAreTheHostBuildsWhenNoFrameIsDropp
   EXPECT_LE(b["iss"]["stack_bytes_max"].get<unsigned>(), 8192u);
 }
 
-// At the DM6437's own timing the first frame's whole-frame recognition takes more than a frame
-// period on GCC's code: the frames it misses are dropped, the poses it sends are those of the
-// frames budget.json lists as processed, and the first one is the host build's.
+// At the DM6437's own timing on GCC's code: the poses the firmware sends are those of the frames
+// budget.json lists as processed, and the first one is the host build's. The first frame's
+// whole-frame recognition (its class map and count table on the recognizer's kernels, the map's
+// rows EDMA'd into L2: fw_feature_shift.c) fits in the 40 ms frame period (measured 29.0 ms; it
+// took more before the kernels, and the frames it missed were dropped).
 TEST_F(FirmwareOnIss, AtTheChipsTimingEveryPoseSentIsOfAProcessedFrame) {
   const std::string out = scratch_ + "/iss1";
   const auto r = run_omninav("budget --input " + scratch_ + "/clip --core iss --out " + out, scratch_);
@@ -82,7 +84,7 @@ TEST_F(FirmwareOnIss, AtTheChipsTimingEveryPoseSentIsOfAProcessedFrame) {
   EXPECT_EQ(processed.size() + b["frames_dropped"].get<unsigned>(), kFrames);
   ASSERT_GE(uart.size(), kPoseBytes);
   EXPECT_EQ(uart.substr(0, kPoseBytes), host_uart_.substr(0, kPoseBytes));
-  EXPECT_GT(b["frames"][0]["latency_ms"].get<double>(), 40.0);  // the recognition frame
+  EXPECT_LT(b["frames"][0]["latency_ms"].get<double>(), 40.0);  // the recognition frame: 29.0 ms
 }
 
 TEST(FirmwareOnIssOptions, RefusesAClockRatioWithoutTheIssInOneLine) {
