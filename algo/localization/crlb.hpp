@@ -25,6 +25,12 @@ std::optional<Eigen::Matrix3d> pose_fisher_information(const CameraModel& camera
 std::optional<Eigen::Matrix3d> pose_crlb(const CameraModel& camera, const std::vector<Landmark>& landmarks,
                                          const Pose2& pose, double pixel_sigma);
 
+// I^-1 of a given information matrix; nullopt when it is singular or not finite.
+std::optional<Eigen::Matrix3d> crlb_from_information(const Eigen::Matrix3d& information);
+
+// The bound from the stacked Jacobian J (2 rows per landmark, 3 columns): (J^T J / sigma^2)^-1.
+std::optional<Eigen::Matrix3d> crlb_from_jacobian(const Eigen::MatrixXd& jacobian, double pixel_sigma);
+
 // sqrt(var x + var y): the bound on the RMS position error.
 double position_rms(const Eigen::Matrix3d& covariance);
 

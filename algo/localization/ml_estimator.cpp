@@ -11,27 +11,50 @@ namespace omninav {
 namespace {
 
 constexpr int kMaxIterations = 100;
-constexpr double kStepTolerance = 1e-12;  // m and rad: far below any pixel-noise effect
+// A proposed step below this (m and rad) ends the iteration without trying it: 10 nm and 10 nrad are
+// ~1e-5 of the position and heading bounds at 0.5 px (Table 2, ~1 mm / ~0.05 deg), so what is left
+// changes no figure, while the iterations below it only trade rounding (each Gauss-Newton step here
+// shrinks ~50x: the two-landmark fit has one residual degree of freedom).
+constexpr double kStepTolerance = 1e-8;
 
 struct Linearization {
   Eigen::VectorXd residual;  // observed - predicted, (u0, v0, u1, v1, ...)
-  Eigen::MatrixXd jacobian;  // d predicted / d (x, y, theta)
+  Eigen::MatrixXd jacobian;  // d predicted / d (x, y, theta); filled by add_jacobian
   double cost = 0.0;         // squared residual norm, px^2
 };
 
-std::optional<Linearization> linearize(const CameraModel& camera, const std::vector<MeasuredLandmark>& measured,
+// The residuals and cost at `pose` only: a candidate step is judged by its cost, and most of the
+// work of a linearization (6 projections per landmark for the Jacobian) is wasted on rejected ones.
+std::optional<Linearization> residuals(const CameraModel& camera, const std::vector<MeasuredLandmark>& measured,
                                        const Pose2& pose) {
   const auto n = static_cast<Eigen::Index>(measured.size());
-  Linearization lin{Eigen::VectorXd(2 * n), Eigen::MatrixXd(2 * n, 3), 0.0};
+  Linearization lin{Eigen::VectorXd(2 * n), Eigen::MatrixXd(), 0.0};
   for (Eigen::Index i = 0; i < n; ++i) {
     const MeasuredLandmark& m = measured[static_cast<size_t>(i)];
     const auto predicted = camera.project(landmark_ray(pose, m.landmark, camera.lens_height_m()));
-    const auto jacobian = projection_jacobian(camera, pose, m.landmark);
-    if (!predicted || !jacobian) return std::nullopt;
+    if (!predicted) return std::nullopt;
     lin.residual.segment<2>(2 * i) = m.pixel - *predicted;
-    lin.jacobian.block<2, 3>(2 * i, 0) = *jacobian;
   }
   lin.cost = lin.residual.squaredNorm();
+  return lin;
+}
+
+bool add_jacobian(const CameraModel& camera, const std::vector<MeasuredLandmark>& measured, const Pose2& pose,
+                  Linearization* lin) {
+  const auto n = static_cast<Eigen::Index>(measured.size());
+  lin->jacobian.resize(2 * n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto jacobian = projection_jacobian(camera, pose, measured[static_cast<size_t>(i)].landmark);
+    if (!jacobian) return false;
+    lin->jacobian.block<2, 3>(2 * i, 0) = *jacobian;
+  }
+  return true;
+}
+
+std::optional<Linearization> linearize(const CameraModel& camera, const std::vector<MeasuredLandmark>& measured,
+                                       const Pose2& pose) {
+  auto lin = residuals(camera, measured, pose);
+  if (!lin || !add_jacobian(camera, measured, pose, &*lin)) return std::nullopt;
   return lin;
 }
 
@@ -66,13 +89,13 @@ PoseFix ml_estimate(const CameraModel& camera, const std::vector<MeasuredLandmar
         break;
       }
       const Pose2 candidate = step_pose(pose, delta);
-      auto next = linearize(camera, measured, candidate);
-      if (next && next->cost <= current->cost) {
+      auto next = residuals(camera, measured, candidate);
+      // (a candidate whose Jacobian leaves the field of view is rejected, as one whose cost rises)
+      if (next && next->cost <= current->cost && add_jacobian(camera, measured, candidate, &*next)) {
         pose = candidate;
         current = std::move(next);
         lambda = std::max(lambda * 0.1, 1e-9);
         accepted = true;
-        if (delta.norm() < 1e-10) converged = true;  // the next step would be below rounding
       } else {
         lambda *= 10.0;
       }
@@ -83,9 +106,9 @@ PoseFix ml_estimate(const CameraModel& camera, const std::vector<MeasuredLandmar
     fix.status = "did not converge";
     return fix;
   }
-  std::vector<Landmark> landmarks;
-  for (const auto& m : measured) landmarks.push_back(m.landmark);
-  const auto covariance = pose_crlb(camera, landmarks, pose, pixel_sigma);
+  // The bound from the Jacobian the last accepted step already holds: the same matrix pose_crlb would
+  // build again at this pose (crlb.hpp).
+  const auto covariance = crlb_from_jacobian(current->jacobian, pixel_sigma);
   if (!covariance) {
     fix.status = "singular geometry";
     return fix;

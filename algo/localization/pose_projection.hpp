@@ -15,8 +15,9 @@ namespace omninav {
 // Camera-frame ray from the lens (lens_height_m above the floor at the vehicle origin) to the landmark.
 Eigen::Vector3d landmark_ray(const Pose2& pose, const Landmark& landmark, double lens_height_m);
 
-// d(u, v) / d(x, y, theta) by central differences through CameraModel::project, so it holds for
-// every camera model; nullopt when the landmark leaves the field of view within the step.
+// d(u, v) / d(x, y, theta): the ray's motion with the pose analytically, the camera's response to the
+// ray by central differences through CameraModel::project, so it holds for every camera model;
+// nullopt when the landmark leaves the field of view within the step.
 std::optional<Eigen::Matrix<double, 2, 3>> projection_jacobian(const CameraModel& camera, const Pose2& pose,
                                                                const Landmark& landmark);
 
