@@ -226,14 +226,25 @@ float FloatFmepfKernels::weighted_centroid(const uint8_t* uyvy, int stride_bytes
                                            float* cy) const {
   const int bpa = bins_per_axis(bin_shift_);
   float sw = 0.0f, sx = 0.0f, sy = 0.0f;
-  for (int y = y0; y < y0 + h; ++y) {
+  const int x_end = x0 + w;
+  const int pairs_from = (x0 + 1) & ~1;                           // first even pixel in the window
+  const int pairs_to = pairs_from + ((x_end - pairs_from) & ~1);  // end of the whole pairs
+  for (int y = y0; w > 0 && y < y0 + h; ++y) {  // (an empty window has no pixel, not an odd first one)
     const uint8_t* row = uyvy + static_cast<std::ptrdiff_t>(y) * stride_bytes;
     float row_w = 0.0f;
-    for (int x = x0; x < x0 + w; ++x) {
-      const float wb = bin_weight[uv_bin(row, x, bin_shift_, bpa)];
+    // Pixel by pixel in x order, as the definition reads; the two pixels of a UYVY pair share U and
+    // V, so their bin is looked up once (the same additions in the same order: the same floats).
+    auto add = [&](float wb, int x) {
       row_w += wb;
       sx += wb * static_cast<float>(x);
+    };
+    if (pairs_from > x0) add(bin_weight[uv_bin(row, x0, bin_shift_, bpa)], x0);  // odd first pixel
+    for (int x = pairs_from; x < pairs_to; x += 2) {
+      const float wb = bin_weight[uv_bin(row, x, bin_shift_, bpa)];
+      add(wb, x);
+      add(wb, x + 1);
     }
+    if (pairs_to < x_end) add(bin_weight[uv_bin(row, pairs_to, bin_shift_, bpa)], pairs_to);  // last, unpaired
     sw += row_w;
     sy += row_w * static_cast<float>(y);
   }

@@ -131,6 +131,41 @@ TEST(FmepfKernels, WeightedCentroidFindsSubPixelDiscCentre) {
   EXPECT_FLOAT_EQ(cy, 29.5f);
 }
 
+TEST(FmepfKernels, WeightedCentroidIsThePixelByPixelSumAtOddEdgesToo) {
+  // The kernel looks a UYVY pair's bin up once; its floats must be those of the definition summed
+  // pixel by pixel in x order, with a window starting or ending inside a pair, and nothing for w = 0.
+  FloatFmepfKernels k;
+  k.set_model(uniform_model(4).data(), 4);
+  const Frame f = test::render_scene(80, 60, {test::red_disc(40.25, 29.5)}, 6.0, 5);
+  std::vector<float> weight(256);
+  for (int b = 0; b < 256; ++b) weight[static_cast<size_t>(b)] = static_cast<float>((b * 37) % 11) / 7.0f;
+  const int stride = static_cast<int>(f.uyvy.step);
+  for (const int x0 : {19, 20}) {
+    for (const int w : {0, 1, 2, 7, 30, 31}) {
+      float sw = 0.0f, sx = 0.0f, sy = 0.0f;
+      for (int y = 12; y < 12 + 20; ++y) {
+        const uint8_t* row = f.uyvy.data + static_cast<std::ptrdiff_t>(y) * stride;
+        float row_w = 0.0f;
+        for (int x = x0; x < x0 + w; ++x) {
+          const uint8_t* pair = row + (x & ~1) * 2;
+          const float wb = weight[static_cast<size_t>((pair[0] >> 4) * 16 + (pair[2] >> 4))];
+          row_w += wb;
+          sx += wb * static_cast<float>(x);
+        }
+        sw += row_w;
+        sy += row_w * static_cast<float>(y);
+      }
+      float cx = -1.0f, cy = -1.0f;
+      const float total = k.weighted_centroid(f.uyvy.data, stride, x0, 12, w, 20, weight.data(), &cx, &cy);
+      EXPECT_EQ(total, sw) << "x0 " << x0 << " w " << w;
+      if (sw > 0.0f) {
+        EXPECT_EQ(cx, sx / sw) << "x0 " << x0 << " w " << w;
+        EXPECT_EQ(cy, sy / sw) << "x0 " << x0 << " w " << w;
+      }
+    }
+  }
+}
+
 TEST(FmepfKernels, WeighParticlesIsNummiaroLikelihoodNormalised) {
   FloatFmepfKernels k;
   const float rho[3] = {0.9f, 0.8f, 0.5f};
