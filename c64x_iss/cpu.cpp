@@ -27,10 +27,18 @@ void Cpu::set_pc(uint32_t address) {
   idle_ = false;
 }
 
+// Program words for the decoder: read without timing (a fetch is charged by Memory::fetch when
+// execution enters the fetch packet, every time, decoded packet or not).
+uint32_t Cpu::program_word(uint32_t address) {
+  uint8_t b[4];
+  memory_.read_bytes(address, b, 4);
+  return uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24;
+}
+
 ExecutePacket Cpu::decode_packet(uint32_t address) {
   if (address & 3u) throw ExecutionError("c64x: execute packet address " + hex32(address) + " is not word aligned");
   const uint32_t fetch_packet = address & ~31u;
-  const uint32_t last_word = uint32_t(memory_.read(fetch_packet + 28, 4));
+  const uint32_t last_word = program_word(fetch_packet + 28);
   if (is_fetch_packet_header(last_word))
     throw DecodeError(fetch_packet + 28, last_word,
                       "header-based fetch packet (C64x+ compact instructions) is not supported");
@@ -40,11 +48,11 @@ ExecutePacket Cpu::decode_packet(uint32_t address) {
   for (;;) {
     if (p.count == 8) throw DecodeError(at, 0, "execute packet longer than 8 instructions");
     if ((at & 31u) == 0 && at != address) {  // the packet spans into the next fetch packet
-      const uint32_t header = uint32_t(memory_.read(at + 28, 4));
+      const uint32_t header = program_word(at + 28);
       if (is_fetch_packet_header(header))
         throw DecodeError(at + 28, header, "header-based fetch packet (C64x+ compact instructions) is not supported");
     }
-    const uint32_t word = uint32_t(memory_.read(at, 4));
+    const uint32_t word = program_word(at);
     const Insn in = decode(word, at);
     p.insns[p.count++] = in;
     at += 4;
@@ -371,6 +379,12 @@ void Cpu::issue(const Insn& in) {
   schedule(in.dst, r, in.delay);
 }
 
+void Cpu::fetch(const ExecutePacket& p) {
+  const uint32_t first = p.address & ~31u, last = (p.next - 4u) & ~31u;
+  if (first != fetch_packet_) memory_.fetch(fetch_packet_ = first);
+  if (last != fetch_packet_) memory_.fetch(fetch_packet_ = last);  // a packet spanning two fetch packets
+}
+
 void Cpu::issue_packet(const ExecutePacket& p, unsigned mask_units) {
   for (unsigned i = 0; i < p.count; ++i) {
     const Insn& in = p.insns[i];
@@ -390,6 +404,7 @@ void Cpu::step() {
   }
   last_ = next;
   const ExecutePacket& p = *next;
+  fetch(p);
   if (p.loop_control) {
     run_loop_buffer(p);
     return;
@@ -431,6 +446,7 @@ void Cpu::run_loop_buffer(const ExecutePacket& sploop) {
         throw ExecutionError("c64x: SPLOOP body at " + hex32(p.address) + " holds " + op_mnemonic(op) +
                              " (not modelled)");
     }
+    fetch(p);  // the first iteration fetches the body; the others issue from the loop buffer
     body.emplace_back(length, &p);
     length += p.cycles;
     at = p.next;

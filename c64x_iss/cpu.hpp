@@ -3,8 +3,9 @@
 // fixed delay slots (loads 4, 16x16 multiplies 1, 32-bit multiplies and dot products 3); a branch
 // takes effect after 5 delay slots; NOP n and the NOPs of BNOP/ADDKPC/CALLP stall the issue and end
 // early when a branch lands; predication on A0-A2/B0-B2; the SPLOOP buffer; TSCL/TSCH.
-// Memory is reached through Memory (flat, or a cache model later); the core has no caches of its
-// own and no interrupts (docs/c64x_iss.md lists what is left out).
+// Memory is reached through Memory (flat, or the DM6437 model's caches and memories, which charge
+// stalls through stall()): data loads and stores, and a fetch for each fetch packet execution
+// enters; the core has no caches of its own (docs/c64x_iss.md lists what is left out).
 #pragma once
 
 #include <array>
@@ -103,6 +104,9 @@ class Cpu {
   bool predicate_true(const Insn& in) const;
   uint64_t read_long(uint8_t r, bool is_signed) const;
   ExecutePacket decode_packet(uint32_t address);
+  uint32_t program_word(uint32_t address);
+  // Program fetch: Memory::fetch for each fetch packet (8 words, 32-byte aligned) execution enters.
+  void fetch(const ExecutePacket& p);
 
   // SPLOOP buffer (SPRU732 chapter 7): the loop body (the packets after SPLOOP up to the one
   // with SPKERNEL) issued for each iteration, a new iteration every ii cycles.
@@ -112,6 +116,7 @@ class Cpu {
   std::array<uint32_t, 64> regs_{};
   std::array<uint32_t, 32> ctrl_{};
   uint32_t pc_ = 0;
+  uint32_t fetch_packet_ = 1;  // the fetch packet executing (1: none yet, never 32-byte aligned)
   uint64_t cycle_ = 0;         // issue cycles: the delay-slot ring is indexed by it
   uint64_t stall_cycles_ = 0;  // memory stalls (stall())
   unsigned clock_ratio_ = 1;

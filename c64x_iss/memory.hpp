@@ -1,7 +1,8 @@
 // Data and program memory as the C64x+ core sees it: little-endian byte addresses (SPRU732 ch. 2,
 // "memory addressing"). The core reaches memory only through this interface so that a SystemC
-// L1D / L2 / DDR2 model can stand behind it later (each access returns the stall cycles it cost;
-// the flat memory costs none). Bad addresses throw MemoryFault naming the address.
+// L1D / L2 / DDR2 model can stand behind it (systemc_model/iss_memory_timing.hpp: it stalls the
+// core for what an access cost; the flat memory costs nothing). Bad addresses throw MemoryFault
+// naming the address.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +22,10 @@ class Memory {
   // size is 1, 2, 4 or 8 bytes; the value is little endian, zero-extended to 64 bits.
   virtual uint64_t read(uint32_t address, unsigned size) = 0;
   virtual void write(uint32_t address, unsigned size, uint64_t value) = 0;
-  // Bulk access for loaders and test harnesses (no timing).
+  // The core starts executing from the fetch packet at this 32-byte aligned address (called each
+  // time execution enters another fetch packet; the decoder's own reads go through read_bytes).
+  virtual void fetch(uint32_t /*fetch_packet*/) {}
+  // Bulk access for loaders, the decoder and test harnesses (no timing).
   virtual void load_bytes(uint32_t address, const uint8_t* data, size_t count) = 0;
   virtual void read_bytes(uint32_t address, uint8_t* data, size_t count) = 0;
 };

@@ -16,8 +16,6 @@ namespace omninav::sc {
 
 namespace {
 
-double now_ns() { return sc_core::sc_time_stamp().to_seconds() * 1e9; }
-
 // CPU time of this process: the simulation's own cost, whatever else the machine runs.
 double process_cpu_seconds() {
   timespec t{};
@@ -40,7 +38,7 @@ constexpr uint32_t kPoseStatus = offsetof(pose_report, status);
 // histogram) count inside their caller, as the analytic core's charges do.
 const char* const kKernels[] = {"hist_uv_uyvy",   "bhattacharyya_q15", "roi_match",           "roi_match_dense",
                                 "particle_weights", "resample_q31",     "propagate_cv",        "fmepf_model_q15",
-                                "distance_weights_cn", "weighted_centroid_cn"};
+                                "distance_weights_cn", "weighted_centroid_cn", "class_map_uyvy", "box_counts_rows"};
 const char* const kLibm[] = {"sqrt", "sqrtf", "sin", "cos", "atan2", "fmod", "log", "floor", "exp"};
 
 uint32_t symbol_or_zero(const c64x::ElfImage& image, const std::string& name) {
@@ -50,8 +48,8 @@ uint32_t symbol_or_zero(const c64x::ElfImage& image, const std::string& name) {
 
 }  // namespace
 
-// The core's view of memory: the L2 and DDR2 models' bytes and the L1D SRAM directly, every
-// other address a register on the bus.
+// The core's view of memory: the L2 and DDR2 models' bytes and the L1D SRAM directly, their
+// timing through IssMemoryTiming; every other address a register on the bus.
 class IssFirmware::Bus final : public c64x::Memory {
  public:
   Bus(IssFirmware& owner, L2Sram& l2, uint32_t l2_bytes, Ddr2Controller& ddr2)
@@ -62,32 +60,30 @@ class IssFirmware::Bus final : public c64x::Memory {
         l1d_sram_(kL1dSramBytes, 0) {
     regions_[1].data = l1d_sram_.data();
   }
+  void set_timing(IssMemoryTiming* timing) { timing_ = timing; }
   uint64_t read(uint32_t address, unsigned size) override {
     if (const uint8_t* p = locate(address, size)) {
-      count(address);
+      timing_->load(address, size, kind_of(address));
       uint64_t v = 0;
       std::memcpy(&v, p, size);
       return v;
     }
     register_access(address, size);
-    ++accesses_[kRegisters];
+    ++registers_;
     return owner_.bus_read(address);
   }
   void write(uint32_t address, unsigned size, uint64_t value) override {
     if (uint8_t* p = locate(address, size)) {
-      count(address);
+      timing_->store(kind_of(address));
       std::memcpy(p, &value, size);
       return;
     }
     register_access(address, size);
-    ++accesses_[kRegisters];
+    ++registers_;
     owner_.bus_write(address, static_cast<uint32_t>(value));
   }
-  // Loads and stores per kind of memory (and each packet's first fetch, decoded once).
-  nlohmann::json accesses() const {
-    return {{"l2_sram", accesses_[0]}, {"l1d_sram", accesses_[1]}, {"ddr2_cached", accesses_[2]},
-            {"ddr2_uncached", accesses_[3]}, {"registers", accesses_[kRegisters]}};
-  }
+  void fetch(uint32_t fetch_packet) override { timing_->fetch(fetch_packet, kind_of(fetch_packet)); }
+  uint64_t register_accesses() const { return registers_; }
   void load_bytes(uint32_t address, const uint8_t* data, size_t count) override {
     uint8_t* p = locate(address, count);
     if (p == nullptr) throw c64x::MemoryFault("iss: the ELF loads " + hex(address) + " outside L2, L1D SRAM and DDR2");
@@ -121,15 +117,15 @@ class IssFirmware::Bus final : public c64x::Memory {
                               " (no memory there; registers take aligned 32-bit accesses)");
   }
   // DDR2 from kFirmwareFramesAddress on is DDR2_FRAMES, which the HAL leaves uncached (MAR129+).
-  void count(uint32_t address) {
-    if (address - kL2Base < regions_[0].bytes) ++accesses_[0];
-    else if (address - kL1dSramBase < kL1dSramBytes) ++accesses_[1];
-    else ++accesses_[address < kFirmwareFramesAddress ? 2 : 3];
+  IssMemoryKind kind_of(uint32_t address) const {
+    if (address - kL2Base < regions_[0].bytes) return IssMemoryKind::L2Sram;
+    if (address - kL1dSramBase < kL1dSramBytes) return IssMemoryKind::L1dSram;
+    return address < kFirmwareFramesAddress ? IssMemoryKind::Ddr2Cached : IssMemoryKind::Ddr2Uncached;
   }
-  static constexpr unsigned kRegisters = 4;
   IssFirmware& owner_;
   Region regions_[3];
-  uint64_t accesses_[5] = {};
+  IssMemoryTiming* timing_ = nullptr;
+  uint64_t registers_ = 0;
   std::vector<uint8_t> l1d_sram_;
 };
 
@@ -138,10 +134,20 @@ IssFirmware::IssFirmware(const std::string& elf_path, FirmwareCore& core, L2Sram
     : core_(core),
       site_(site),
       image_(c64x::read_elf_file(elf_path)),
-      ddr2_(ddr2.data()),
-      period_ns_(core.params().cpu_period_ns()) {
+      ddr2_(ddr2.data()) {
   bus_ = std::make_unique<Bus>(*this, l2, static_cast<uint32_t>(core.params().l2_bytes), ddr2);
   cpu_ = std::make_unique<c64x::Cpu>(*bus_);
+  timing_ = std::make_unique<IssMemoryTiming>(
+      core.params(), *cpu_, l2, [&core](tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
+        core.socket->b_transport(trans, delay);
+      });
+  bus_->set_timing(timing_.get());
+  timing_->on_stall([this](const std::string& category, uint64_t cycles) {
+    core_.note_cycles(category, static_cast<double>(cycles), false);
+  });
+  // EDMA3 writes into L2 SRAM invalidate the L1D lines they cover (this core's L1D, in place of
+  // the analytic core's, which does not run).
+  l2.on_write([this](uint64_t address, uint32_t bytes) { timing_->invalidate_l1d(static_cast<uint32_t>(address), bytes); });
   clock_ratio_ = clock_ratio == 0 ? 1 : clock_ratio;
   cpu_->set_clock_ratio(clock_ratio_);
   const auto& site_symbol = image_.symbols.find("site");
@@ -169,18 +175,9 @@ IssFirmware::IssFirmware(const std::string& elf_path, FirmwareCore& core, L2Sram
 
 IssFirmware::~IssFirmware() = default;
 
-void IssFirmware::catch_up() {
-  const double target = static_cast<double>(cpu_->cycles()) * period_ns_, now = now_ns();
-  if (target > now) sc_core::wait(sc_core::sc_time(target - now, sc_core::SC_NS));
-}
+void IssFirmware::catch_up() { timing_->synchronize(); }
 
-void IssFirmware::account_stall() {
-  const double behind = now_ns() - static_cast<double>(cpu_->cycles()) * period_ns_;
-  if (behind <= 0.0) return;
-  const auto cycles = static_cast<uint64_t>(std::ceil(behind / period_ns_ - 1e-6));
-  cpu_->stall(cycles);
-  stall_cycles_ += cycles;
-}
+void IssFirmware::account_stall() { stall_cycles_ += timing_->charge_elapsed(); }
 
 uint64_t IssFirmware::bus_read(uint32_t address) {
   catch_up();
@@ -347,7 +344,7 @@ nlohmann::json IssFirmware::summary() const {
                      {"max", s.max}};
   const uint64_t issued = cpu_->issue_cycles();
   return {{"issue_cycles", issued},
-          {"stall_cycles", stall_cycles_},
+          {"stall_cycles", stall_cycles_},  // register accesses and polling
           {"tscl_cycles", cpu_->cycles()},
           {"clock_ratio", clock_ratio_},
           {"instructions", cpu_->instructions()},
@@ -356,7 +353,8 @@ nlohmann::json IssFirmware::summary() const {
           {"cpu_seconds", cpu_seconds_},
           {"issue_mcycles_per_cpu_second", cpu_seconds_ > 0.0 ? static_cast<double>(issued) / cpu_seconds_ / 1e6 : 0.0},
           {"quantum_cycles", kQuantumCycles},
-          {"memory_accesses", bus_->accesses()},
+          {"register_accesses", bus_->register_accesses()},
+          {"memory", timing_->summary()},
           {"stack_bytes_max", stack_low_ == 0xFFFFFFFFu ? 0u : stack_top_ - stack_low_},
           {"calls", kernels}};
 }

@@ -7,8 +7,9 @@
 //   L2 SRAM 0x10800000   the L2 model's own bytes (what EDMA3's TCs read and write)
 //   DDR2 0x80000000      the DDR2 model's bytes (code, tables, the CCDC's capture buffers)
 //   L1D SRAM 0x10F04000  the stack (dm6437.ld), local to the core
-// reached directly (zero wait states: caches and memory stalls are not modelled, docs/c64x_iss.md),
-// so the core runs ahead of SystemC time by up to a quantum of kQuantumCycles;
+// whose bytes the core reads and writes itself, their timing (L1D, L1P, L2 line fills, DDR2
+// requests) charged by IssMemoryTiming (iss_memory_timing.hpp): the core runs ahead of SystemC
+// time by up to a quantum of kQuantumCycles, and a cache miss synchronizes;
 //   anything else        a register: a 32-bit TLM transaction through FirmwareCore::bus_read /
 //                        bus_write after the core has synchronized (SystemC time = its TSCL), with
 //                        the same configuration-bus cost and polling detection as the host build
@@ -36,6 +37,7 @@
 #include "firmware/app/fw_site.h"
 #include "systemc_model/ddr2_controller.hpp"
 #include "systemc_model/firmware_core.hpp"
+#include "systemc_model/iss_memory_timing.hpp"
 #include "systemc_model/l2_sram.hpp"
 
 #include <nlohmann/json.hpp>
@@ -94,7 +96,7 @@ class IssFirmware {
   uint8_t* ddr2_;
   std::unique_ptr<Bus> bus_;
   std::unique_ptr<c64x::Cpu> cpu_;
-  double period_ns_;
+  std::unique_ptr<IssMemoryTiming> timing_;
   uint32_t fw_init_, wait_frame_, process_frame_, work_done_, uart_flush_, fw_pair_, fw_pose_, stack_top_;
   unsigned fw_pair_bytes_;
   std::map<uint32_t, std::string> kernels_;  // entry address -> name

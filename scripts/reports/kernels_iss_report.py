@@ -42,6 +42,145 @@ WHY = {
 }
 
 
+# Why a kind of work takes longer on the ISS than the analytic core charges it (budget.json's
+# other_cycles / kernel_cycles categories), read off the firmware's code and the charges'
+# definitions (systemc_model/other_code_costs.cpp, dm6437_params.hpp); the figures come from the runs.
+WORK_WHY = {
+    "propagation": "fw_fmepf.c propagate() and cloud_statistics(): the particles' float state converted to and "
+                   "from Q16 and summed per particle in libgcc's soft-float (`__c6xabi_*`, tens of cycles an "
+                   "operation); the analytic core charges a per-particle count of integer instructions",
+    "centroid": "the mean-shift iterations around weighted_centroid_cn: their window arithmetic and the float "
+                "centre updates in soft-float; the analytic core charges a per-iteration count",
+    "localize": "fw_ml.c's Gauss-Newton in double: every double operation a libgcc soft-float call "
+                "(add, multiply, divide 50-300 cycles on GCC's code); the analytic core charges "
+                "`localize_double_ops_*` x `rts_double_op_cycles`",
+    "roi_match": "the kernel (GCC's unpipelined loops, the kernel table below) and its ROI set-up",
+    "mem_ddr2_uncached": "weighted_centroid_cn and fw_class_* read the capture frame's pixels in place, from "
+                         "DDR2_FRAMES, which is not cacheable: every load is a DDR2 request (~23 cycles); the "
+                         "analytic core charges no memory time to them",
+    "mem_l1p_miss_ddr2": ".text (192 KB) lies in DDR2 and a frame's code - the tracker, fw_ml, newlib's soft-float "
+                         "double and trigonometry - does not fit the 32 KB direct-mapped L1P: each miss a 32-byte "
+                         "DDR2 read (~37 cycles); the analytic core charges no program fetch",
+    "mem_l1d_miss_ddr2": "the recognizer's fw_ddr2_* buffers (class map, counts) through L1D: each miss a 64-byte "
+                         "DDR2 line fill (~48 cycles); the analytic core charges L1D misses only on its kernels' "
+                         "L2 data",
+    "mem_l1d_miss_l2": "L1D misses on L2 SRAM (the ROI rows EDMA3 brings, the tracker's state): 4-10 cycles each",
+    "weighted_centroid_cn": "measured as a kernel on the ISS; the analytic core charges it inside `centroid`",
+    "distance_weights_cn": "measured as a kernel on the ISS; the analytic core charges it inside `weighting`",
+    "recognition": "fw_feature_shift.c's whole-frame pass around its kernels (the row bands' EDMA set-up, the "
+                   "label and box logic); the analytic core charges per-pixel and per-box counts",
+    "resampling": "fw_fmepf.c resample(): the weights' float-to-Q31 conversions, the float planes' gather and the "
+                  "uniform weights in soft-float; the analytic core charges a per-particle count",
+    "fmepf_model_q15": "the same call as rts_fmepf_model_q15: measured as a kernel on the ISS, charged as other "
+                       "code on the analytic core",
+    "rts_fmepf_model_q15": "see fmepf_model_q15",
+    "class_map_uyvy": "GCC's loop over the frame's pixels (not modulo-scheduled) against the model's pipelined plan",
+    "box_counts_rows": "GCC's loop over the class map's rows (not modulo-scheduled) against the model's plan",
+}
+
+
+def why(category):
+    if category in WORK_WHY:
+        return WORK_WHY[category]
+    if category in PLAN:
+        return "GCC's unpipelined loops (the kernel table below)"
+    if category.startswith("rts_"):
+        return ("newlib 3.3's libm in soft-float double as GCC compiled it, against the analytic core's per-call "
+                "charge (`rts_*_cycles`, `double_ops_per_libm_call`)")
+    return "-"
+
+
+def ms(cycles):
+    return cycles / 594e3  # the firmware-in-the-loop CPU clock, 594 MHz (PARAMETERS.md)
+
+
+def split(frame):
+    """A processed frame's cycles by kind: kernels, the firmware's own code, libm, memory stalls."""
+    other = frame["other_cycles"]
+    libm = sum(v for k, v in other.items() if k.startswith("rts_"))
+    memory = sum(v for k, v in other.items() if k.startswith("mem_"))
+    code = sum(v for k, v in other.items() if not k.startswith(("rts_", "mem_")) and k != "register_access")
+    return {"kernels": sum(frame["kernel_cycles"].values()), "code": code, "libm": libm, "memory": memory}
+
+
+def frame_latency_section(iss1, analytic):
+    """ISS (594 MHz) against the analytic core, frame by frame, the difference split by kind."""
+    ana = {f["frame"]: f for f in analytic["frames"]}
+    rows, tracking = [], []
+    for f in iss1["frames"]:
+        g = ana.get(f["frame"])
+        if f["dropped"] or g is None or g["dropped"]:
+            analytic_ms = "-" if g is None or g["dropped"] else f"{g['latency_ms']:.2f}"
+            rows.append(f"| {f['frame']} | {f['work'] or '-'} | {analytic_ms} | dropped | | | | | | |")
+            continue
+        si, sa = split(f), split(g)
+        l1d = g.get("stalls_us", {}).get("l1d_stall", 0.0) * 594.0  # the analytic core's L1D stalls, cycles
+        d = {k: ms(si[k] - sa[k]) for k in si}
+        d["memory"] = ms(si["memory"] - l1d)
+        rest = f["latency_ms"] - g["latency_ms"] - sum(d.values())
+        rows.append(f"| {f['frame']} | {f['work']} | {g['latency_ms']:.2f} | {f['latency_ms']:.2f} | "
+                    f"{f['latency_ms'] / g['latency_ms']:.1f} | {d['kernels']:+.2f} | {d['code']:+.2f} | "
+                    f"{d['libm']:+.2f} | {d['memory']:+.2f} | {rest:+.2f} |")
+        if f["work"] == "tracking":
+            tracking.append((f, g))
+    md = ["## Frame latency on the ISS against the analytic core (594 MHz, the same frames)", "",
+          "`budget --core iss` (GCC's machine code, its loads, stores and fetches through the model's L1D, L1P, "
+          "L2 and DDR2: systemc_model/iss_memory_timing.hpp) against `budget` on the analytic core, over the same "
+          "rendered frames. Latency = VD interrupt to the pose's first UART byte (budget.json). The difference "
+          "is split by what the ISS measured and the analytic core charged, in ms: kernels (dsp_kernels calls), "
+          "the firmware's own code between its work marks, libm, memory stalls (the ISS's L1D / L1P / uncached "
+          "DDR2 stalls less the analytic core's L1D stalls on its kernels' data) and the rest (register and "
+          "polling stalls, the pose's wait for the UART).", "",
+          "| frame | work | analytic ms | ISS ms | ISS / analytic | kernels | own code | libm | memory | rest |",
+          "|---|---|---|---|---|---|---|---|---|---|"] + rows
+    if tracking:
+        import statistics
+        cats = sorted({c for f, g in tracking for c in list(f["other_cycles"]) + list(f["kernel_cycles"]) +
+                       list(g["other_cycles"]) + list(g["kernel_cycles"])})
+        def med(frames, c):
+            return statistics.median(fr["other_cycles"].get(c, 0) + fr["kernel_cycles"].get(c, 0) for fr in frames)
+        table = []
+        for c in cats:
+            iv, av = med([f for f, _ in tracking], c), med([g for _, g in tracking], c)
+            if abs(iv - av) < 5000:
+                continue
+            table.append((iv - av, f"| {c} | {av:.0f} | {iv:.0f} | {ms(iv - av):+.3f} | {why(c)} |"))
+        md += ["", f"Tracking frames ({len(tracking)}), median cycles per frame of each category that differs by "
+               "more than 5000 cycles, largest difference first:", "",
+               "| category | analytic | ISS | difference, ms | why |", "|---|---|---|---|---|"]
+        md += [row for _, row in sorted(table, reverse=True)]
+    first = next((f for f in iss1["frames"] if not f["dropped"]), None)
+    if first is not None and first["frame"] in ana:
+        g = ana[first["frame"]]
+        cats = sorted(set(first["other_cycles"]) | set(first["kernel_cycles"]) | set(g["other_cycles"]) |
+                      set(g["kernel_cycles"]))
+        table = []
+        for c in cats:
+            iv = first["other_cycles"].get(c, 0) + first["kernel_cycles"].get(c, 0)
+            av = g["other_cycles"].get(c, 0) + g["kernel_cycles"].get(c, 0)
+            if abs(iv - av) >= 50000:
+                table.append((iv - av, f"| {c} | {av:.0f} | {iv:.0f} | {ms(iv - av):+.2f} | {why(c)} |"))
+        md += ["", f"Frame {first['frame']} ({first['work']}, the whole-frame recognition), categories that differ "
+               "by 50000 cycles or more:", "", "| category | analytic | ISS | difference, ms | why |",
+               "|---|---|---|---|---|"] + [row for _, row in sorted(table, reverse=True)]
+    mem = iss1["iss"]["memory"]
+    def per(kind):
+        return mem[kind]["stall_cycles"] / mem[kind]["count"] if mem[kind]["count"] else 0.0
+    md += ["", f"Memory over the run: {mem['l2_sram']['loads'] / 1e6:.2f} M loads from L2 SRAM "
+           f"({mem['l1d_miss_l2']['count']} L1D misses, {per('l1d_miss_l2'):.1f} cycles each), "
+           f"{mem['ddr2_cached']['loads'] / 1e6:.2f} M from cacheable DDR2 ({mem['l1d_miss_ddr2']['count']} misses, "
+           f"{per('l1d_miss_ddr2'):.1f} cycles each), {mem['ddr2_uncached']['loads'] / 1e6:.2f} M uncached DDR2 loads "
+           f"({per('ddr2_uncached_loads'):.1f} cycles each), {mem['l1d_sram']['loads'] / 1e6:.2f} M stack loads "
+           f"(L1D SRAM, free); {mem['fetch_packets_entered'] / 1e6:.1f} M fetch packets entered, "
+           f"{mem['l1p_miss_ddr2']['count']} L1P misses ({per('l1p_miss_ddr2'):.1f} cycles each); "
+           f"{mem['stall_cycles'] / 1e6:.1f} M memory stall cycles in all beside "
+           f"{iss1['iss']['issue_cycles'] / 1e6:.1f} M issue cycles. Stores "
+           f"({(mem['l2_sram']['stores'] + mem['ddr2_cached']['stores'] + mem['ddr2_uncached']['stores']) / 1e6:.2f} M "
+           "outside the stack) are posted to the L1D write buffer and charged nothing (an ASSUMPTION, "
+           "docs/c64x_iss.md).", ""]
+    return md
+
+
 def innermost(loops):
     out = []
     for l in loops:
@@ -97,27 +236,20 @@ def main():
     md += ["", f"Host build: `omninav run --engine firmware`, {len(host_uart)} bytes "
            f"({len(host_uart) // 32} pose frames). On the analytic core `budget --input` drops "
            f"{analytic['frames_dropped']} frames. At 594 MHz the first frame on the ISS ends at "
-           f"{iss1['frames'][0]['latency_ms']:.1f} ms (analytic core: {analytic['frames'][0]['latency_ms']:.1f} ms): "
-           f"its recognition issues {iss1['frames'][0]['other_cycles'].get('recognition', 0) / 1e6:.1f} M cycles "
-           f"(charged {analytic['frames'][0]['other_cycles'].get('recognition', 0) / 1e6:.1f} M by the analytic core), "
+           f"{iss1['frames'][0]['latency_ms']:.1f} ms (analytic core: {analytic['frames'][0]['latency_ms']:.1f} ms; "
+           "the split is in the next section), past the 40 ms frame period, "
            "so the frames that pass meanwhile are dropped and the later poses, of a tracker that saw other "
            "frames, differ from the host build's. With four issue cycles per tick the core keeps up and the "
            "pose stream is the host build's byte for byte. Speed: cycles the ISS executed per second of the "
            "process's CPU time, the DM6437 model around it included (wall time on this shared machine says "
            "more of the other jobs); the TSCL count also holds the slept polling.", ""]
 
-    m = i4["memory_accesses"]
-    md += [f"Memory the machine code touched in the ratio-4 run (loads and stores; each is zero-wait on the ISS): "
-           f"L2 SRAM {m['l2_sram'] / 1e6:.1f} M, the stack in L1D SRAM {m['l1d_sram'] / 1e6:.1f} M, cacheable DDR2 "
-           f"{m['ddr2_cached'] / 1e6:.1f} M (the recognizer's fw_ddr2_* buffers, code tables), uncached DDR2 "
-           f"{m['ddr2_uncached'] / 1e6:.1f} M (the capture frames), {m['registers']} register accesses. On the chip "
-           "every uncached load waits for DDR2 and a cacheable one does on every L1D miss (32 KB L1D, L2 all SRAM: no L2 cache), so the "
-           "recognition frames would take longer still than the ISS's count.", ""]
+    md += frame_latency_section(iss1, analytic)
     md += ["## ISS cycles per kernel call against the model, the same calls", "",
            "The run with ratio 4 processes exactly the frames the analytic core does, so each kernel is called "
            "with the same arguments in both: the model column is the analytic core's charge for those calls "
-           "(the cycle model's plan at the call's sizes), the ISS column what the machine code took (outermost "
-           "calls, TSCL from entry to return).", "",
+           "(the cycle model's plan at the call's sizes), the ISS column what the machine code issued (outermost "
+           "calls, issue cycles from entry to return: the memory stalls are in the frame table above).", "",
            "| kernel | calls | ISS cycles/call | model cycles/call | ISS / model | GCC's loops (innermost: cycles per iteration, NOP share) | SPLOOP ii | model's loops (ii) |",
            "|---|---|---|---|---|---|---|---|"]
     explained = []
@@ -148,8 +280,7 @@ def main():
            "by other means (no prolog/kernel/epilog): an iteration issues its dependency chain and waits out the "
            "delay slots (LDx 4, MPY32/DOTP2/MPY2 3, 16x16 MPY 1, branch 5) as NOP cycles before the next "
            "iteration starts. The model assumes TI's compiler pipelines each loop at its resource or recurrence "
-           "bound (the ii column), overlapping those latencies across iterations. The ISS charges no memory "
-           "stalls, which goes the other way (the chip would be slower still).", ""]
+           "bound (the ii column), overlapping those latencies across iterations.", ""]
     md += explained
     md += ["", "## The kernels' vector runner on the ISS (`omninav vectors --check vectors --on iss`)", "",
            "firmware/vector_check with every dsp_kernels file, `-O3 -fno-modulo-sched`, mean TSCL cycles per call "

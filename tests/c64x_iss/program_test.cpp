@@ -113,5 +113,56 @@ TEST(Pipeline, BdecLoopsWhileTheCounterIsNonNegative) {
   EXPECT_EQ(r.m.cpu.reg(A(4)), 5u);
 }
 
+// A memory that records what the core asks of it: program fetches and data accesses.
+class RecordingMemory final : public Memory {
+ public:
+  explicit RecordingMemory(Memory& inner) : inner_(inner) {}
+  uint64_t read(uint32_t address, unsigned size) override {
+    ++data_reads;
+    return inner_.read(address, size);
+  }
+  void write(uint32_t address, unsigned size, uint64_t value) override { inner_.write(address, size, value); }
+  void fetch(uint32_t fetch_packet) override { fetches.push_back(fetch_packet); }
+  void load_bytes(uint32_t address, const uint8_t* data, size_t count) override { inner_.load_bytes(address, data, count); }
+  void read_bytes(uint32_t address, uint8_t* data, size_t count) override { inner_.read_bytes(address, data, count); }
+  std::vector<uint32_t> fetches;
+  unsigned data_reads = 0;
+
+ private:
+  Memory& inner_;
+};
+
+// Program fetch goes to Memory::fetch once each time execution enters another fetch packet (an
+// L1P model's lookup); the decoder's reads of the program words are not data loads.
+TEST(Pipeline, FetchIsCalledForEachFetchPacketExecutionEnters) {
+  Machine m(kPrograms.at("branch_five_delay_slots"));  // 10 words: fetch packets 0 and 32
+  RecordingMemory recording(m.memory);
+  Cpu cpu(recording);
+  ASSERT_EQ(cpu.run(40, 1000), StopReason::ReachedAddress);
+  // Packets 0..24 in the first fetch packet, the branch target (36) in the second.
+  EXPECT_EQ(recording.fetches, (std::vector<uint32_t>{0, 32}));
+  EXPECT_EQ(recording.data_reads, 0u);
+}
+
+TEST(Pipeline, ALoopInsideOneFetchPacketFetchesItOnce) {
+  Machine m(kPrograms.at("bdec_loop"));
+  RecordingMemory recording(m.memory);
+  Cpu cpu(recording);
+  for (unsigned r = 0; r < 64; ++r) cpu.set_reg(r, m.cpu.reg(r));
+  ASSERT_EQ(cpu.run(uint32_t(4 * kPrograms.at("bdec_loop").size()), 1000), StopReason::ReachedAddress);
+  EXPECT_EQ(recording.fetches, (std::vector<uint32_t>{0}));
+  EXPECT_EQ(cpu.reg(A(3)), 5u);  // the loop ran as in BdecLoopsWhileTheCounterIsNonNegative
+}
+
+TEST(Pipeline, LoadsAreDataReads) {
+  Machine m(kPrograms.at("load_lands_after_four_delay_slots"));
+  RecordingMemory recording(m.memory);
+  Cpu cpu(recording);
+  cpu.set_reg(A(8), 0x1000);
+  ASSERT_EQ(cpu.run(24, 1000), StopReason::ReachedAddress);
+  EXPECT_EQ(recording.data_reads, 1u);
+  EXPECT_EQ(cpu.reg(A(3)), 0x03020100u);  // byte x holds x & 0xff
+}
+
 }  // namespace
 }  // namespace omninav::c64x::test

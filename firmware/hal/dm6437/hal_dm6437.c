@@ -276,9 +276,12 @@ int hal_video_wait_frame(hal_frame *frame) {
     frame->width = FW_FRAME_MAX_W;
     frame->height = FW_FRAME_MAX_H;
     /* Counted from the first frame start: frame k began k frame periods after it (the index and
-     * time a 25 frames/s sequence gives its frames, so the pose stream matches the host build's). */
+     * time a 25 frames/s sequence gives its frames, so the pose stream matches the host build's).
+     * Both from the rounded index: the detections' latency varies (the first one runs from cold
+     * caches), and a difference a few cycles short of whole periods must not lose a millisecond
+     * (or wrap below zero). */
     frame->index = (uint32_t)((now - start_cycles + CYCLES_PER_FRAME / 2u) / CYCLES_PER_FRAME) - 1u;
-    frame->time_ms = (uint32_t)((now - start_cycles - CYCLES_PER_FRAME) / (DM6437_CPU_HZ / 1000u));
+    frame->time_ms = (uint32_t)((uint64_t)frame->index * CYCLES_PER_FRAME / (DM6437_CPU_HZ / 1000u));
 #ifdef OMNINAV_HAL_DM6437_MODEL
     dm6437_bus_frame_handed(frame);
 #endif

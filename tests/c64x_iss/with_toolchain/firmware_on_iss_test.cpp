@@ -68,8 +68,10 @@ TEST_F(FirmwareOnIss, TheMachineCodesUartBytesAreTheHostBuildsWhenNoFrameIsDropp
 // At the DM6437's own timing on GCC's code: the poses the firmware sends are those of the frames
 // budget.json lists as processed, and the first one is the host build's. The first frame's
 // whole-frame recognition (its class map and count table on the recognizer's kernels, the map's
-// rows EDMA'd into L2: fw_feature_shift.c) fits in the 40 ms frame period (measured 29.0 ms; it
-// took more before the kernels, and the frames it missed were dropped).
+// rows EDMA'd into L2: fw_feature_shift.c) took 29.0 ms with zero-wait memory; with the L1D, L1P
+// and DDR2 timing (iss_memory_timing.hpp) it takes 41.7 ms (measured: 102720 L1D misses to DDR2 on
+// the recognizer's fw_ddr2_* buffers, 4.98 M stall cycles; 85111 L1P misses on .text in DDR2,
+// 3.13 M): past the 40 ms period, so the next frame is dropped.
 TEST_F(FirmwareOnIss, AtTheChipsTimingEveryPoseSentIsOfAProcessedFrame) {
   const std::string out = scratch_ + "/iss1";
   const auto r = run_omninav("budget --input " + scratch_ + "/clip --core iss --out " + out, scratch_);
@@ -84,7 +86,24 @@ TEST_F(FirmwareOnIss, AtTheChipsTimingEveryPoseSentIsOfAProcessedFrame) {
   EXPECT_EQ(processed.size() + b["frames_dropped"].get<unsigned>(), kFrames);
   ASSERT_GE(uart.size(), kPoseBytes);
   EXPECT_EQ(uart.substr(0, kPoseBytes), host_uart_.substr(0, kPoseBytes));
-  EXPECT_LT(b["frames"][0]["latency_ms"].get<double>(), 40.0);  // the recognition frame: 29.0 ms
+  const double first = b["frames"][0]["latency_ms"].get<double>();
+  EXPECT_GT(first, 40.0);  // 41.7 ms measured
+  EXPECT_LT(first, 46.0);
+  EXPECT_EQ(b["frames_dropped"], 1);
+  // Each kind of miss was charged, at what its path costs (DDR2 line fills: hop, row, 64 bytes and
+  // the L2 controller, ~48 cycles measured; uncached loads ~23; L1P fills ~37; L2 SRAM misses 4-10).
+  const nlohmann::json& m = b["iss"]["memory"];
+  const auto per_miss = [&](const char* kind) {
+    return m[kind]["stall_cycles"].get<double>() / m[kind]["count"].get<double>();
+  };
+  EXPECT_GT(m["l1d_miss_ddr2"]["count"].get<unsigned>(), 50000u);
+  EXPECT_GT(m["l1p_miss_ddr2"]["count"].get<unsigned>(), 40000u);
+  EXPECT_GT(m["ddr2_uncached_loads"]["count"].get<unsigned>(), 50000u);
+  EXPECT_NEAR(per_miss("l1d_miss_ddr2"), 48.0, 12.0);
+  EXPECT_NEAR(per_miss("ddr2_uncached_loads"), 23.0, 6.0);
+  EXPECT_NEAR(per_miss("l1p_miss_ddr2"), 37.0, 9.0);
+  EXPECT_GE(per_miss("l1d_miss_l2"), 4.0);
+  EXPECT_LE(per_miss("l1d_miss_l2"), 12.0);
 }
 
 TEST(FirmwareOnIssOptions, RefusesAClockRatioWithoutTheIssInOneLine) {
