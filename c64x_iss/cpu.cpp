@@ -19,6 +19,7 @@ Cpu::Cpu(Memory& memory) : memory_(memory) {}
 
 uint32_t Cpu::control(unsigned c) const {
   if (c == kTscl) return uint32_t(cycles());
+  if (c == kTsr) return tsr();
   return ctrl_[c & 31u];
 }
 
@@ -342,8 +343,8 @@ void Cpu::issue(const Insn& in) {
       return;
     case Op::B: case Op::BNOP: branch_to(uint32_t(in.k)); return;
     case Op::BREG: case Op::BNOPREG: branch_to(a); return;
-    case Op::BIRP: branch_to(ctrl_[kIrp]); return;
-    case Op::BNRP: branch_to(ctrl_[kNrp]); return;
+    case Op::BIRP: branch_to(ctrl_[kIrp]); return_from_interrupt(false); return;
+    case Op::BNRP: branch_to(ctrl_[kNrp]); return_from_interrupt(true); return;
     case Op::CALLP: {
       branch_to(uint32_t(in.k));
       // The return address is the execute packet after this one (SPRU732 CALLP).
@@ -358,8 +359,7 @@ void Cpu::issue(const Insn& in) {
       return;
     case Op::MVCTO:
       if (in.k == kTscl) return;  // writing TSCL starts the counter, which here always runs
-      if (in.k == kIcr) { ctrl_[kIfr] &= ~a; return; }
-      ctrl_[in.k] = a;
+      write_interrupt_control(unsigned(in.k), a);
       return;
     case Op::MVCFROM:
       if (in.k == kTscl) ctrl_[kTsch] = uint32_t(cycles() >> 32);  // reading TSCL latches TSCH
@@ -367,9 +367,11 @@ void Cpu::issue(const Insn& in) {
       return;
     case Op::NOP: return;
     case Op::IDLE: idle_ = true; return;
-    case Op::DINT: case Op::RINT: case Op::SWE: case Op::SWENR:
+    case Op::DINT: disable_interrupts(); return;
+    case Op::RINT: restore_interrupts(); return;
+    case Op::SWE: case Op::SWENR:
       throw ExecutionError("c64x: " + std::string(op_mnemonic(in.op)) + " at " + hex32(in.address) +
-                           ": interrupts and exceptions are not modelled");
+                           ": exceptions are not modelled");
     case Op::SPLOOP: case Op::SPLOOPD: case Op::SPLOOPW: case Op::SPKERNEL: case Op::SPKERNELR:
     case Op::SPMASK: case Op::SPMASKR:
       return;  // handled by the loop buffer around the packet
@@ -394,6 +396,7 @@ void Cpu::issue_packet(const ExecutePacket& p, unsigned mask_units) {
 }
 
 void Cpu::step() {
+  if (ctrl_[kIfr] != 0) take_interrupt();
   // Straight-line code: the successor of the previous packet is remembered, no lookup.
   const ExecutePacket* next = last_ && last_->next == pc_ ? last_->successor : nullptr;
   if (!next) {
@@ -471,7 +474,7 @@ void Cpu::run_loop_buffer(const ExecutePacket& sploop) {
 StopReason Cpu::run(uint32_t stop_address, uint64_t max_cycles) {
   const uint64_t limit = cycle_ + max_cycles;
   while (pc_ != stop_address) {
-    if (idle_) return StopReason::Idle;
+    if (idle_ && !(ctrl_[kIfr] != 0 && take_interrupt())) return StopReason::Idle;
     if (cycle_ >= limit) return StopReason::CycleLimit;
     for (const uint32_t b : breakpoints_)
       if (pc_ == b) return StopReason::Breakpoint;

@@ -2,7 +2,8 @@
 // operand read before any result of the packet is written; results land after the operation's
 // fixed delay slots (loads 4, 16x16 multiplies 1, 32-bit multiplies and dot products 3); a branch
 // takes effect after 5 delay slots; NOP n and the NOPs of BNOP/ADDKPC/CALLP stall the issue and end
-// early when a branch lands; predication on A0-A2/B0-B2; the SPLOOP buffer; TSCL/TSCH.
+// early when a branch lands; predication on A0-A2/B0-B2; the SPLOOP buffer; TSCL/TSCH; interrupt
+// entry and return (interrupts.cpp).
 // Memory is reached through Memory (flat, or the DM6437 model's caches and memories, which charge
 // stalls through stall()): data loads and stores, and a fetch for each fetch packet execution
 // enters; the core has no caches of its own (docs/c64x_iss.md lists what is left out).
@@ -31,7 +32,7 @@ enum ControlRegister : uint8_t {
   kNrp = 0x07, kTscl = 0x0a, kTsch = 0x0b, kIlc = 0x0d, kRilc = 0x0e, kRep = 0x0f, kDnum = 0x11,
   kSsr = 0x15, kGfpgfr = 0x18, kTsr = 0x1a, kItsr = 0x1b, kNtsr = 0x1c,
 };
-constexpr uint32_t kCsrSat = 1u << 9;
+constexpr uint32_t kCsrSat = 1u << 9, kCsrGie = 1u << 0, kCsrPgie = 1u << 1;
 
 struct ExecutePacket {
   uint32_t address = 0, next = 0;
@@ -67,6 +68,10 @@ class Cpu {
   // delay slots counted in issue cycles; only the cycle counter moves on.
   void stall(uint64_t cycles) { stall_cycles_ += cycles; }
   uint64_t instructions() const { return instructions_; }
+  // An interrupt line: sets IFR bit n (1 = NMI, 4-15 the maskable ones; interrupts.cpp says when
+  // the core takes it).
+  void raise_interrupt(unsigned n);
+  uint64_t interrupts_taken() const { return interrupts_taken_; }
 
   // Runs execute packets until the program counter reaches stop_address (e.g. the return
   // sentinel of a call; writes still in flight are then completed), a breakpoint (before that
@@ -108,6 +113,16 @@ class Cpu {
   // Program fetch: Memory::fetch for each fetch packet (8 words, 32-byte aligned) execution enters.
   void fetch(const ExecutePacket& p);
 
+  // Interrupts (interrupts.cpp).
+  bool take_interrupt();
+  bool branch_pending() const;
+  void return_from_interrupt(bool nmi);
+  void disable_interrupts();
+  void restore_interrupts();
+  void write_interrupt_control(unsigned c, uint32_t value);
+  uint32_t tsr() const;  // TSR.GIE is CSR.GIE
+  void set_tsr(uint32_t value);
+
   // SPLOOP buffer (SPRU732 chapter 7): the loop body (the packets after SPLOOP up to the one
   // with SPKERNEL) issued for each iteration, a new iteration every ii cycles.
   void run_loop_buffer(const ExecutePacket& sploop);
@@ -121,6 +136,7 @@ class Cpu {
   uint64_t stall_cycles_ = 0;  // memory stalls (stall())
   unsigned clock_ratio_ = 1;
   uint64_t instructions_ = 0;
+  uint64_t interrupts_taken_ = 0;
   bool idle_ = false;
   std::array<Slot, 8> slots_{};
   std::unordered_map<uint32_t, std::unique_ptr<ExecutePacket>> packets_;

@@ -17,7 +17,7 @@ TEST(ObjdumpCheck, DecoderAgreesWithBinutilsOnEveryAssembledCase) {
   std::ifstream in(kListing);
   ASSERT_TRUE(in) << kListing;
   const ObjdumpComparison r = compare_with_objdump(in);
-  EXPECT_EQ(r.instructions, 225u);
+  EXPECT_EQ(r.instructions, 253u);  // 225, and the 28 of the interrupt programs
   for (const auto& e : r.errors) ADD_FAILURE() << e;
 }
 

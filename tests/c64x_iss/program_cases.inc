@@ -43,4 +43,25 @@ PROGRAM(benchmark_loop,
         "mpy .m1 a1, a1, a6 || add .s1 a1, a4, a7 || add .l2 b1, b1, b5 || add .d2 b1, b4, b7 || "
         "mpy .m2 b1, b1, b6; nop 5",
         {0x0013882A, 0x00003023, 0x01A00265, 0x02842079, 0x03042C81, 0x039021E1, 0x0284207B, 0x03848843, 0x03042C82, 0x00008000})
+// Interrupts (interrupt_test.cpp): a main program and the service fetch packets the tests place
+// at ISTB + 32 n.
+PROGRAM(eight_adds,
+        "add .l1 1, a3, a3; add .l1 1, a3, a3; add .l1 1, a3, a3; add .l1 1, a3, a3; "
+        "add .l1 1, a3, a3; add .l1 1, a3, a3; add .l1 1, a3, a3; add .l1 1, a3, a3",
+        {0x018C2058, 0x018C2058, 0x018C2058, 0x018C2058, 0x018C2058, 0x018C2058, 0x018C2058, 0x018C2058})
+PROGRAM(isr_mark_and_return,
+        "mvk .s1 7, a9; b .s2 irp; nop 5",
+        {0x048003A8, 0x001800E2, 0x00008000})
+PROGRAM(nmi_mark_and_return,
+        "mvk .s1 7, a9; b .s2 nrp; nop 5",
+        {0x048003A8, 0x001C00E2, 0x00008000})
+PROGRAM(dint_then_rint,
+        "dint; add .l1 1, a3, a3; add .l1 1, a3, a3; rint; add .l1 1, a3, a3; add .l1 1, a3, a3",
+        {0x10004000, 0x018C2058, 0x018C2058, 0x10006000, 0x018C2058, 0x018C2058})
+PROGRAM(idle_then_mark,
+        "idle; mvk .s1 5, a4",
+        {0x0001E000, 0x020002A8})
+PROGRAM(isr_and_icr_by_mvc,
+        "mvc .s2 b1, isr; nop 1; mvc .s2 ifr, b2; mvc .s2 b1, icr; nop 1; mvc .s2 ifr, b3",
+        {0x010403A2, 0x00000000, 0x010803E2, 0x018403A2, 0x00000000, 0x018803E2})
 // clang-format on
