@@ -149,16 +149,9 @@ struct FirmwareInputs {
 
 FirmwareInputs open_firmware_inputs(const BudgetOptions& o) {
   FirmwareInputs in;
-  std::string camera = o.camera, map = o.map;
-  if (fs::is_directory(o.input) && fs::exists(fs::path(o.input) / kMetaFile)) {
-    const SequenceMeta meta = read_sequence_meta(o.input);
-    if (camera.empty()) camera = sequence_camera_path(o.input, meta);
-    if (map.empty()) map = sequence_map_path(o.input, meta);
-  }
-  if (camera.empty()) throw UserError("--camera is required for " + o.input + " (not a rendered folder)");
-  if (map.empty()) throw UserError("--map is required for " + o.input + " (not a rendered folder)");
-  in.camera = load_camera_file(camera);
-  in.map = load_map_file(map);
+  const InputFiles files = input_camera_and_map(o.input, o.camera, o.map);
+  in.camera = load_camera_file(files.camera);
+  in.map = load_map_file(files.map);
   FrameSourceOptions source_options;
   const std::string ext = fs::path(o.input).extension().string();
   if (ext == ".uyvy" || ext == ".yuyv") {

@@ -44,15 +44,9 @@ std::vector<std::string> split_names(const std::string& text) {
 }
 
 void run_drive(DriveOptions o) {
-  if (!fs::exists(o.input) && o.input.find_first_of("*?") == std::string::npos)
-    throw UserError(o.input + ": no such file or folder");
-  if (fs::is_directory(o.input) && fs::exists(fs::path(o.input) / kMetaFile)) {
-    const SequenceMeta meta = read_sequence_meta(o.input);
-    if (o.camera.empty()) o.camera = sequence_camera_path(o.input, meta);
-    if (o.map.empty()) o.map = sequence_map_path(o.input, meta);
-  }
-  if (o.camera.empty()) throw UserError("--camera is required for " + o.input + " (not a rendered folder)");
-  if (o.map.empty()) throw UserError("--map is required for " + o.input + " (not a rendered folder)");
+  const InputFiles files = input_camera_and_map(o.input, o.camera, o.map);
+  o.camera = files.camera;
+  o.map = files.map;
   if (o.particles < 1 || o.particles > 100000) throw UserError("--particles must be in [1, 100000]");
   if (o.frames < 0) throw UserError("--frames must be >= 0 (0: every frame)");
   if (!(o.landmark_diameter_m >= 0.0 && o.landmark_diameter_m < 10.0)) throw UserError("--landmark-diameter must be in [0, 10) m");

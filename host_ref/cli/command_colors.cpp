@@ -38,12 +38,9 @@ struct LearnOptions {
 };
 
 void run_refit(LearnOptions o) {
-  if (!std::filesystem::exists(o.input)) throw UserError(o.input + ": no such file or folder");
   if (o.out.empty()) throw UserError("--out is required with --map (the map file to write; --out " + o.map + " --force rewrites it)");
   if (o.stride < 1) throw UserError("--stride must be >= 1");
-  if (o.camera.empty() && std::filesystem::exists(std::filesystem::path(o.input) / kMetaFile))
-    o.camera = sequence_camera_path(o.input, read_sequence_meta(o.input));
-  if (o.camera.empty()) throw UserError("--camera is required for " + o.input + " (not a rendered folder)");
+  o.camera = input_camera_and_map(o.input, o.camera, o.map).camera;
   ensure_writable(o.out, o.force);
   const auto camera = load_camera_file(o.camera);
   const LandmarkMap map = load_map_file(o.map);

@@ -57,12 +57,13 @@ void add_run(CLI::App& app) {
                  "interpolated) or both (each field in turn, 20 ms apart; the frame's pose the mean of the two)")
       ->capture_default_str();
   app.add_option("--size", o->size, "frame size WxH of a raw .uyvy input (default: the camera's)");
-  app.add_option("--max-frames", o->max_frames, "stop after this many frames");
+  app.add_option("--max-frames", o->max_frames, "stop after this many frames (0: every frame, as unset)");
   app.add_flag("--overlay", o->overlay, "also write overlay.avi (MJPG)");
   app.add_flag("--force", o->force, "overwrite outputs that already exist");
   app.add_flag_callback("--no-progress", [o] { o->progress = false; }, "no progress lines on stderr");
   app.callback([o, window] {
     set_window(*window, *o);
+    if (o->max_frames == 0) o->max_frames.reset();  // 0: every frame, as calibrate drive --max-frames
     print_summary(*o, run_navigator(*o));
   });
 }

@@ -58,13 +58,48 @@ std::string command_path(const CLI::App& app) {
   return path;
 }
 
-// Help text that says what a stranger needs: every option's default, no "{false}" on flags.
-void show_defaults(CLI::App& app) {
+// CLI11 2.1 reads "-1" into an unsigned option as 2^64 - 1 (strtoull); a seed or a count given as a
+// negative number is a user error. No description: the help keeps its "UINT".
+const CLI::Validator kNotNegative(
+    [](std::string& value) {
+      const auto first = value.find_first_not_of(" \t");
+      return first != std::string::npos && value[first] == '-' ? "a negative number where an unsigned one is expected: " + value
+                                                                : std::string();
+    },
+    "");
+
+// Help text that says what a stranger needs: every option's default, no "{false}" on flags, no
+// placeholder value (render --frames "=-1") where the description says what the default is; and
+// every unsigned option refuses a negative number.
+void prepare_options(CLI::App& app) {
   for (CLI::Option* option : app.get_options()) {
-    if (option->get_expected_min() == 0) option->default_str("");  // a flag: its default is "off"
+    const bool described_default = option->get_description().find("(default: ") != std::string::npos;
+    if (option->get_expected_min() == 0 || described_default) option->default_str("");  // a flag: "off"
     else if (!option->get_required()) option->capture_default_str();
+    if (option->get_type_name().rfind("UINT", 0) == 0) option->check(kNotNegative);
   }
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) show_defaults(*sub);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) prepare_options(*sub);
+}
+
+// "omninav nosuch", "omninav calibrate nosuch": CLI11 says "A subcommand is required"; this names the
+// word that is not a command. Empty when every word before the (leaf) command is one. Only flags
+// (--verbose, --help) come before a leaf command, so every other word there is meant as a command.
+std::string unknown_command(CLI::App& app, int argc, char** argv) {
+  CLI::App* current = &app;
+  std::string path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    if (current->get_subcommands([](CLI::App*) { return true; }).empty()) return "";
+    try {
+      current = current->get_subcommand(word);
+    } catch (const CLI::OptionNotFound&) {
+      return (path.empty() ? "" : path + ": ") + "unknown command '" + word + "' (see omninav " +
+             (path.empty() ? "" : path + " ") + "--help)";
+    }
+    path += (path.empty() ? "" : " ") + word;
+  }
+  return "";
 }
 
 bool asks_verbose(int argc, char** argv) {
@@ -95,7 +130,7 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(command.name, command.description);
     command.setup(*sub);
   }
-  cli::show_defaults(app);
+  cli::prepare_options(app);
 
   try {
     app.parse(argc, argv);
@@ -104,6 +139,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::RuntimeError& e) {  // a command's documented non-zero status
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
+    if (const std::string unknown = cli::unknown_command(app, argc, argv); !unknown.empty()) return cli::user_error(unknown);
     const std::string where = cli::command_path(app);
     return cli::user_error((where.empty() ? "" : where + ": ") + e.what() + " (see omninav " +
                            (where.empty() ? "" : where + " ") + "--help)");

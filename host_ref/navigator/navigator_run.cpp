@@ -57,6 +57,7 @@ void check_options(const RunOptions& o) {
   if (!fs::exists(o.input) && o.input.find_first_of("*?") == std::string::npos)
     throw UserError(o.input + ": no such file or folder");
   if (o.out_dir.empty()) throw UserError("--out is required");
+  if (o.max_frames && *o.max_frames < 0) throw UserError("--max-frames must be >= 0 (0: every frame)");
   if (o.particles < 1 || o.particles > 100000) throw UserError("--particles must be in [1, 100000]");
   if (o.window_px < 6 || o.window_px > 128) throw UserError("--window must be in [6, 128] pixels");
   if (!parse_method(o.method)) throw UserError("--method must be ml, closed or paper, not '" + o.method + "'");
@@ -86,17 +87,9 @@ struct Inputs {
 
 Inputs open_inputs(const RunOptions& o) {
   Inputs in;
-  in.camera_path = o.camera;
-  in.map_path = o.map;
-  if (fs::is_directory(o.input) && !is_rendered_folder(o.input) && fs::exists(fs::path(o.input) / kFramesFile))
-    throw UserError(o.input + ": an unfinished render (no " + kMetaFile + "): render it again with --force");
-  if (is_rendered_folder(o.input)) {
-    const SequenceMeta meta = read_sequence_meta(o.input);
-    if (in.camera_path.empty()) in.camera_path = sequence_camera_path(o.input, meta);
-    if (in.map_path.empty()) in.map_path = sequence_map_path(o.input, meta);
-  }
-  if (in.camera_path.empty()) throw UserError("--camera is required for " + o.input + " (not a rendered folder)");
-  if (in.map_path.empty()) throw UserError("--map is required for " + o.input + " (not a rendered folder)");
+  const InputFiles files = input_camera_and_map(o.input, o.camera, o.map);
+  in.camera_path = files.camera;
+  in.map_path = files.map;
   in.camera = load_camera_file(in.camera_path);
   in.map = load_map_file(in.map_path);
   if (in.map.landmarks.empty()) throw UserError(in.map_path + ": the map has no landmarks");

@@ -92,6 +92,24 @@ std::string sequence_identity(const SequenceMeta& meta) {
 std::string sequence_camera_path(const std::string& dir, const SequenceMeta& meta) { return in_dir(dir, meta.camera); }
 std::string sequence_map_path(const std::string& dir, const SequenceMeta& meta) { return in_dir(dir, meta.map); }
 
+InputFiles input_camera_and_map(const std::string& input, const std::string& camera, const std::string& map,
+                                bool map_needed) {
+  if (!fs::exists(input) && input.find_first_of("*?") == std::string::npos)
+    throw UserError(input + ": no such file or folder");
+  InputFiles files{camera, map};
+  const bool is_folder = fs::is_directory(input);
+  if (is_folder && !fs::exists(fs::path(input) / kMetaFile) && fs::exists(fs::path(input) / kFramesFile))
+    throw UserError(input + ": an unfinished render (no " + kMetaFile + "): render it again with --force");
+  if (is_folder && fs::exists(fs::path(input) / kMetaFile) && (files.camera.empty() || files.map.empty())) {
+    const SequenceMeta meta = read_sequence_meta(input);
+    if (files.camera.empty()) files.camera = sequence_camera_path(input, meta);
+    if (files.map.empty()) files.map = sequence_map_path(input, meta);
+  }
+  if (files.camera.empty()) throw UserError("--camera is required for " + input + " (not a rendered folder)");
+  if (map_needed && files.map.empty()) throw UserError("--map is required for " + input + " (not a rendered folder)");
+  return files;
+}
+
 SequenceWriter::SequenceWriter(const std::string& dir, const SequenceMeta& meta, const EquidistantParams& camera,
                                const LandmarkMap& map, const SequenceWriterOptions& options)
     : dir_(dir), meta_(meta), map_(map), options_(options) {

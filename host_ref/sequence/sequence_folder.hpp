@@ -48,6 +48,16 @@ SequenceMeta read_sequence_meta(const std::string& dir);
 std::string sequence_camera_path(const std::string& dir, const SequenceMeta& meta);
 std::string sequence_map_path(const std::string& dir, const SequenceMeta& meta);
 
+// The camera and map files a command reads for its --input (docs/cli.md): the ones given, else a
+// rendered folder's own. UserError, one line, when the input does not exist (a glob of image files
+// excepted), when it is an unfinished render (frames.uyvy without meta.json), or when a file is
+// needed and neither given nor in a rendered folder. `map_needed` false: the map may stay empty.
+struct InputFiles {
+  std::string camera, map;
+};
+InputFiles input_camera_and_map(const std::string& input, const std::string& camera, const std::string& map,
+                                bool map_needed = true);
+
 // What a rendered sequence is, in one line a run records (summary.json "input_identity") and eval
 // compares with the truth it is given: scenario name, seed, frame count and a digest (FNV-1a 64 of
 // the resolved scenario's JSON), e.g. "paper_path (seed 1, 485 frames, scenario 3f2a...)".

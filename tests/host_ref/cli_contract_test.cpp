@@ -124,6 +124,30 @@ TEST(CliContract, BadInputsOfEveryKindAreOneLineAndStatus2) {
   EXPECT_FALSE(fs::exists(dir / "manifest.json"));
 }
 
+// The one line names what is wrong: the word that is not a command, the negative number given to
+// an unsigned option (CLI11 2.1 read "--seed -1" as 2^64 - 1 and the command ran), the input that
+// does not exist (budget --input once asked for --camera instead).
+TEST(CliContract, ErrorsNameTheWordTheValueOrTheFileThatIsWrong) {
+  const fs::path dir = scratch("cli_contract_messages");
+  const std::string d = dir.string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"no-such-command", "unknown command 'no-such-command'"},
+      {"--verbose no-such-command", "unknown command 'no-such-command'"},
+      {"calibrate no-such-mode", "calibrate: unknown command 'no-such-mode'"},
+      {"render --scenario paper_path --frames 2 --seed -4 --out " + d + "/r", "--seed: a negative number"},
+      {"table2 --trials 10 --seed -1", "--seed: a negative number"},
+      {"vectors --out " + d + "/v --seed -1", "--seed: a negative number"},
+      {"budget --input " + d + "/nope --out " + d + "/b", d + "/nope: no such file or folder"},
+      {"calibrate drive --input " + d + "/nope --out " + d + "/c.yaml", d + "/nope: no such file or folder"},
+  };
+  for (const auto& [args, message] : cases) {
+    expect_user_error(args, dir);
+    EXPECT_NE(run_omninav(args, d).err.find(message), std::string::npos) << args;
+  }
+  EXPECT_FALSE(fs::exists(dir / "r"));
+  EXPECT_FALSE(fs::exists(dir / "v"));
+}
+
 TEST(CliContract, HelpShowsDefaultsAndRequiredOptions) {
   const fs::path dir = scratch("cli_contract_help");
   const auto budget = run_omninav("budget --help", dir.string());
@@ -131,6 +155,10 @@ TEST(CliContract, HelpShowsDefaultsAndRequiredOptions) {
   EXPECT_NE(budget.out.find("1024]=2"), std::string::npos) << budget.out;    // --landmarks default
   EXPECT_NE(budget.out.find("10000]=100"), std::string::npos) << budget.out;  // --particles default
   EXPECT_NE(budget.out.find("REQUIRED"), std::string::npos) << budget.out;
+  // An option whose description says its default shows no placeholder value (render --frames "=-1").
+  const auto render = run_omninav("render --help", dir.string());
+  EXPECT_NE(render.out.find("(default: the scenario's)"), std::string::npos) << render.out;
+  EXPECT_EQ(render.out.find("=-1"), std::string::npos) << render.out;
   const auto uart = run_omninav("uart-decode --help", dir.string());
   EXPECT_NE(uart.out.find("--input"), std::string::npos) << uart.out;
 }

@@ -138,6 +138,22 @@ TEST_F(RunNavigator, RefusesToOverwriteWithoutForce) {
   EXPECT_EQ(test::run_omninav(args + " --force", root().string()).status, 0);
 }
 
+// --max-frames 0 is every frame (as calibrate drive's); it once wrote an empty run and exited 0,
+// and -1 did the same.
+TEST_F(RunNavigator, MaxFramesZeroIsEveryFrameAndANegativeCountIsRefused) {
+  const std::string out = (root() / "max_frames").string();
+  const auto all = test::run_omninav("run --input " + clip() + " --out " + out + " --max-frames 0 --no-progress",
+                                     root().string());
+  ASSERT_EQ(all.status, 0) << all.err;
+  EXPECT_EQ(eval::load_poses_csv(out + "/poses.csv").size(), 30u);
+  const auto negative = test::run_omninav("run --input " + clip() + " --out " + out + "_neg --max-frames -1",
+                                          root().string());
+  EXPECT_EQ(negative.status, 2);
+  EXPECT_EQ(test::line_count(negative.err), 1) << negative.err;
+  EXPECT_NE(negative.err.find("--max-frames must be >= 0"), std::string::npos) << negative.err;
+  EXPECT_FALSE(fs::exists(out + "_neg"));
+}
+
 TEST_F(RunNavigator, BadInputIsOneLineErrorAndNoOutput) {
   const std::string out = (root() / "bad").string();
   const std::string camera = clip() + "/camera.yaml", map = clip() + "/map.yaml";
