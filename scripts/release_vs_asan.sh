@@ -6,8 +6,9 @@
 #   eval --json, track, localize (from the rendered truth's pixel observations), uart-decode (the
 #   firmware run's uart.bin), table2 --json, cycles --json, budget (synthetic and firmware in the
 #   loop), vectors (the whole set).
-# Left out of the comparison, nothing else: the JSON fields that measure this machine (fps,
-# wall_fps, wall_seconds) or name the output folder (input, camera, map, uart paths), and the date
+# Left out of the comparison, nothing else: the JSON fields that measure this machine or build (fps,
+# wall_fps, wall_seconds, host_stack_bytes_max: ASan pads the stack) or name the output folder (input,
+# camera, map, uart paths), and the date
 # line SystemC writes into budget.vcd.
 # Needs build/ and build-asan/ (./dev build, ./dev asan). OMNINAV_A / OMNINAV_B override the two
 # binaries (e.g. release against release, to check the script itself). Prints one line per file and
@@ -48,7 +49,7 @@ normalized() {  # file
   case "$1" in
     *.json) python3 - "$1" <<'PY' ;;
 import json, sys
-skip = {"fps", "wall_fps", "wall_seconds", "input", "camera", "map", "uart"}
+skip = {"fps", "wall_fps", "wall_seconds", "host_stack_bytes_max", "input", "camera", "map", "uart"}
 def strip(v):
     if isinstance(v, dict):
         return {k: strip(x) for k, x in v.items() if k not in skip}

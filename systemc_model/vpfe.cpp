@@ -30,7 +30,8 @@ void Vpfe::capture() {
   const double field_ns = params_.vpfe_lines_per_frame / 2.0 * line_ns();
   const double byte_ns = 1e3 / params_.vpfe_byte_clock_mhz;
   const auto burst = static_cast<uint32_t>(params_.vpfe_burst_bytes);
-  std::vector<uint8_t> line(width_bytes);
+  line_.assign(width_bytes, 0);
+  std::vector<uint8_t>& line = line_;
   for (unsigned frame = 0;; ++frame) {
     const uint32_t buffer = buffers_[frame % 2];
     const double frame_start = frame * params_.vpfe_lines_per_frame * line_ns();

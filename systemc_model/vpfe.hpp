@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 namespace omninav::sc {
 
@@ -50,6 +51,10 @@ class Vpfe : public sc_core::sc_module {
   unsigned frames_ = 0;
   double last_vd_ns_ = -1.0;
   double max_lag_ns_ = 0.0;
+  // The line being sent. A member, not a local of capture(): that SC_THREAD never returns (it is
+  // still suspended when the simulation ends), so a local's heap buffer was never freed -
+  // LeakSanitizer's finding in omninav-sc under the asan preset.
+  std::vector<uint8_t> line_;
 };
 
 }  // namespace omninav::sc
