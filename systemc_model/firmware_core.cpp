@@ -42,14 +42,15 @@ FirmwareCore::FirmwareCore(sc_core::sc_module_name name, const Dm6437Params& par
       site_(site),
       frames_to_run_(frames_to_run),
       last_source_(last_source),
-      l1d_(static_cast<uint32_t>(params.l1d_cache_bytes), static_cast<uint32_t>(params.l1d_line_bytes)) {
+      l1d_(static_cast<uint32_t>(params.l1d_cache_bytes), static_cast<uint32_t>(params.l1d_line_bytes)),
+      l1d_addresses_(ddr2.data(), ddr2.model_bytes(), kDdr2Base) {
   SC_HAS_PROCESS(FirmwareCore);
   SC_THREAD(run);
   set_stack_size(16u << 20);  // the firmware's own stack frames run on this thread
   // EDMA writes into L2 replace what L1D held of those lines.
   l2_.on_write([this](uint64_t address, uint32_t bytes) {
     if (const void* host = l2_.host_of(address))
-      l1d_.invalidate(static_cast<uint32_t>(reinterpret_cast<uintptr_t>(host)), bytes);
+      l1d_addresses_.host_ranges(host, bytes, [this](uint32_t at, uint32_t n) { l1d_.invalidate(at, n); });
   });
 }
 
@@ -212,7 +213,12 @@ void FirmwareCore::charge_kernel(const char* kernel, unsigned long cycles, std::
   double stall_cycles = 0.0;
   unsigned misses = 0;
   for (const Span& s : data) {
-    const auto from = static_cast<uint32_t>(reinterpret_cast<uintptr_t>(s.data));
+    uint32_t from = 0;
+    try {
+      from = l1d_addresses_.address(s.base, s.offset, s.bytes);
+    } catch (const std::length_error& e) {
+      stop("core", std::string(kernel) + ": " + e.what());
+    }
     for (uint32_t at = from / line * line; at < from + s.bytes; at += line) {
       if (l1d_.touch(at, 1) == 0) continue;
       stall_cycles += misses == 0 ? params_.l1d_miss_l2_cycles : params_.l1d_miss_pipelined_cycles;

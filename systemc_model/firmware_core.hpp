@@ -26,6 +26,7 @@
 #include "systemc_model/ddr2_controller.hpp"
 #include "systemc_model/dm6437_params.hpp"
 #include "systemc_model/interrupt_controller.hpp"
+#include "systemc_model/l1d_address_map.hpp"
 #include "systemc_model/l1d_cache.hpp"
 #include "systemc_model/l2_sram.hpp"
 #include "systemc_model/model_flags.hpp"
@@ -83,10 +84,11 @@ class FirmwareCore : public sc_core::sc_module {
   uint8_t* frame_buffers(unsigned count, uint32_t bytes);
   void frame_handed(const hal_frame& frame);
   void work_done(hal_work kind, uint32_t items, uint32_t size);
-  // A kernel call: its modelled cycles and the data it reads (host pointers, for L1D).
+  // A kernel call: its modelled cycles and the data it reads, for L1D: `bytes` from byte `offset`
+  // of the buffer the kernel got as its argument `base` (l1d_address_map.hpp).
   struct Span {
-    const void* data;
-    size_t bytes;
+    const void* base;
+    size_t offset, bytes;
   };
   void charge_kernel(const char* kernel, unsigned long cycles, std::initializer_list<Span> data);
   // A libm call at `cycles`; with_arithmetic: plus the double arithmetic that surrounds such calls
@@ -132,6 +134,7 @@ class FirmwareCore : public sc_core::sc_module {
   unsigned frames_to_run_;
   int last_source_;
   L1dCache l1d_;
+  L1dAddressMap l1d_addresses_;
   double busy_edma_at_start_ = 0.0, busy_ddr2_at_start_ = 0.0;
   double busy_edma() const;
   std::vector<FirmwareFrame> frames_;

@@ -76,7 +76,7 @@ int __wrap_class_map_uyvy(const uint8_t* uyvy, int stride, int x0, int y0, int w
     c64x_kernel_plan plan;
     cm_class_map_uyvy_plan(x0, static_cast<unsigned>(w), static_cast<unsigned>(h), &plan);
     core->charge_kernel("class_map_uyvy", plan_cycles(plan),
-                        {{uyvy + static_cast<long>(y0) * stride + 2L * (x0 & ~1), static_cast<size_t>(h) * stride}});
+                        {{uyvy, static_cast<size_t>(y0) * stride + 2u * static_cast<size_t>(x0 & ~1), static_cast<size_t>(h) * stride}});
   }
   return nested([&] { return __real_class_map_uyvy(uyvy, stride, x0, y0, w, h, box, mask, mask_stride); });
 }
@@ -88,8 +88,9 @@ int __wrap_box_counts_rows(const uint8_t* map, int map_stride, int w, int y_from
     const auto rows = static_cast<size_t>(y_to - y_from);
     cm_box_counts_rows_plan(static_cast<unsigned>(w), static_cast<unsigned>(rows), &plan);
     core->charge_kernel("box_counts_rows", plan_cycles(plan),
-                        {{map + static_cast<long>(y_from) * map_stride, rows * map_stride},
-                         {counts + static_cast<long>(y_from) * counts_stride, (rows + 1) * counts_stride * sizeof(int32_t)}});
+                        {{map, static_cast<size_t>(y_from) * map_stride, rows * map_stride},
+                         {counts, static_cast<size_t>(y_from) * counts_stride * sizeof(int32_t),
+                          (rows + 1) * counts_stride * sizeof(int32_t)}});
   }
   return nested([&] { return __real_box_counts_rows(map, map_stride, w, y_from, y_to, counts, counts_stride); });
 }
@@ -101,7 +102,7 @@ int __wrap_hist_uv_uyvy(const uint8_t* uyvy, int stride, int x0, int y0, int w, 
     cm_hist_uv_uyvy_plan(x0, static_cast<unsigned>(w), static_cast<unsigned>(h), static_cast<unsigned>(bin_shift),
                          &plan);
     core->charge_kernel("hist_uv_uyvy", plan_cycles(plan),
-                        {{uyvy + static_cast<long>(y0) * stride + 2L * x0, static_cast<size_t>(h) * stride}});
+                        {{uyvy, static_cast<size_t>(y0) * stride + 2u * static_cast<size_t>(x0), static_cast<size_t>(h) * stride}});
   }
   return nested([&] { return __real_hist_uv_uyvy(uyvy, stride, x0, y0, w, h, bin_shift, hist, scratch); });
 }
@@ -114,7 +115,7 @@ int __wrap_bhattacharyya_q15(const uint16_t* hist, const int16_t* model_q15, int
     else
       cm_bhattacharyya_acc_plan(static_cast<unsigned>(nbins), &plan);
     core->charge_kernel("bhattacharyya_q15", plan_cycles(plan),
-                        {{hist, 2u * static_cast<size_t>(nbins)}, {model_q15, 2u * static_cast<size_t>(nbins)}});
+                        {{hist, 0, 2u * static_cast<size_t>(nbins)}, {model_q15, 0, 2u * static_cast<size_t>(nbins)}});
   }
   return nested([&] { return __real_bhattacharyya_q15(hist, model_q15, nbins, total, acc); });
 }
@@ -134,8 +135,8 @@ int __wrap_roi_match(const uint8_t* uyvy, int stride, int roi_x0, int roi_y0, in
     cm_roi_match_plan(roi_x0, rw, rh, ww, wh, static_cast<unsigned>(bin_shift), model_bins,
                       cm_roi_match_dense_max_updates(rw, rh, ww, wh), &plan);
     core->charge_kernel("roi_match", plan_cycles(plan),
-                        {{uyvy + static_cast<long>(roi_y0) * stride + 2L * roi_x0, static_cast<size_t>(roi_h) * stride},
-                         {model_q15, 2u << (2 * bins_log2(bin_shift))}});
+                        {{uyvy, static_cast<size_t>(roi_y0) * stride + 2u * static_cast<size_t>(roi_x0), static_cast<size_t>(roi_h) * stride},
+                         {model_q15, 0, 2u << (2 * bins_log2(bin_shift))}});
   }
   return nested([&] {
     return __real_roi_match(uyvy, stride, roi_x0, roi_y0, roi_w, roi_h, win_w, win_h, bin_shift, model_q15, score_map,
@@ -148,7 +149,7 @@ int __wrap_particle_weights(const int16_t* rho_q15, int n, int k_q8, uint32_t* w
     c64x_kernel_plan plan;
     cm_particle_weights_plan(static_cast<unsigned>(n), &plan);
     core->charge_kernel("particle_weights", plan_cycles(plan),
-                        {{rho_q15, 2u * static_cast<size_t>(n)}, {w_q31, 4u * static_cast<size_t>(n)}});
+                        {{rho_q15, 0, 2u * static_cast<size_t>(n)}, {w_q31, 0, 4u * static_cast<size_t>(n)}});
   }
   return nested([&] { return __real_particle_weights(rho_q15, n, k_q8, w_q31); });
 }
@@ -160,7 +161,7 @@ int __wrap_resample_q31(const uint32_t* w_q31, int n, const uint16_t* u_q16, int
     // The boundary advances once per particle it passes: up to the last parent drawn.
     c64x_kernel_plan plan;
     cm_resample_q31_plan(static_cast<unsigned>(n), parent[n - 1], &plan);
-    core->charge_kernel("resample_q31", plan_cycles(plan), {{w_q31, 4u * static_cast<size_t>(n)}});
+    core->charge_kernel("resample_q31", plan_cycles(plan), {{w_q31, 0, 4u * static_cast<size_t>(n)}});
   }
   return result;
 }
@@ -171,7 +172,7 @@ int __wrap_propagate_cv(int32_t* x, int32_t* y, int32_t* vx, int32_t* vy, int n,
     c64x_kernel_plan plan;
     cm_propagate_cv_plan(static_cast<unsigned>(n), &plan);
     const size_t bytes = 4u * static_cast<size_t>(n);
-    core->charge_kernel("propagate_cv", plan_cycles(plan), {{x, bytes}, {y, bytes}, {vx, bytes}, {vy, bytes}});
+    core->charge_kernel("propagate_cv", plan_cycles(plan), {{x, 0, bytes}, {y, 0, bytes}, {vx, 0, bytes}, {vy, 0, bytes}});
   }
   return nested([&] { return __real_propagate_cv(x, y, vx, vy, n, sigma_pos_q8, sigma_vel_q8, rng_state); });
 }
