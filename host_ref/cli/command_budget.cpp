@@ -19,6 +19,7 @@
 // for the largest count that holds 25 frames/s. Writes DIR/budget.json (keys: docs/file_formats.md).
 #include "c64x_iss/built_elves.hpp"
 #include "host_ref/cli/command_registry.hpp"
+#include "host_ref/cli/window_option.hpp"
 #include "host_ref/common/user_error.hpp"
 #include "host_ref/firmware_host/firmware_runner.hpp"
 #include "host_ref/io/camera_file.hpp"
@@ -58,8 +59,7 @@ struct BudgetOptions {
   std::string out;
   // Firmware in the loop.
   std::string input, camera, map;
-  int window_px = 16;        // as `omninav run` (the paper's 30 for its landmarks)
-  bool window_given = false; // --window N: that fixed side; without it --window auto, as `omninav run`
+  std::string window = "auto";  // or a fixed side in pixels, as `omninav run --window`
   bool frames_given = false;  // --frames with --input: at most this many (default: all)
   std::string core = "analytic";  // or "iss": the firmware's C64x+ ELF on the instruction-set simulator
   unsigned iss_clock_ratio = 1;    // --core iss: issue cycles per 594 MHz tick
@@ -176,8 +176,9 @@ void run_firmware_budget_command(const BudgetOptions& o) {
   FirmwareInputs in = open_firmware_inputs(o);
   FirmwareRunOptions options;
   options.particles = static_cast<int>(o.particles);
-  options.window_px = o.window_px;
-  options.auto_window = !o.window_given;
+  const std::optional<int> window = parse_window(o.window);
+  options.auto_window = !window;
+  if (window) options.window_px = *window;
   options.seed = o.seed;
   const fw_site site = firmware_site(*in.camera, in.map, options);
   const fs::path sim = simulator_path();
@@ -277,13 +278,14 @@ void add_budget(CLI::App& app) {
   auto o = std::make_shared<BudgetOptions>();
   app.add_option("--landmarks", o->landmarks, "landmarks tracked per frame")->check(CLI::Range(1u, 1024u));
   app.add_option("--particles", o->particles, "particles per landmark")->check(CLI::Range(1u, 10000u));
-  app.add_option("--frames", o->frames, "frames to simulate (with --input: at most this many, default all)")
+  app.add_option("--frames", o->frames, "frames to simulate (default: 10; with --input: every frame, or at most this many)")
       ->check(CLI::Range(2u, 100000u));
   app.add_option("--input", o->input, "firmware in the loop: rendered folder, raw .uyvy file, video or image files");
   app.add_option("--camera", o->camera, "camera YAML (default: the rendered folder's camera.yaml)");
   app.add_option("--map", o->map, "landmark map YAML (default: the rendered folder's map.yaml)");
-  app.add_option("--window", o->window_px, "with --input: a fixed tracked window side (the paper: 30); without it the firmware fits each "
-                 "track's window to its blob (--window auto, as run)")
+  app.add_option("--window", o->window,
+                 "with --input: auto (the firmware fits each track's window to its blob, as run) or a fixed side "
+                 "in pixels, even, 8 to 32 (the paper: 30)")
       ->capture_default_str();
   app.add_option("--core", o->core,
                  "with --input: the firmware's host build on the analytic core (cycle model), or its C64x+ ELF "
@@ -296,19 +298,19 @@ void add_budget(CLI::App& app) {
       ->check(CLI::Range(1u, 64u))
       ->capture_default_str();
   app.add_flag("--verbose", o->verbose, "keep SystemC's own info messages");
-  app.add_option("--seed", o->seed, "seed of the track motion");
+  app.add_option("--seed", o->seed, "random seed: the synthetic tracks' motion, or with --input the firmware's particles");
   app.add_option("--ddr2-mhz", o->ddr2_mhz, "DDR2 clock in MHz (EVM: 162)")->check(CLI::Range(50.0, 800.0));
   app.add_flag("--sweep", o->sweep, "sweep landmarks 1-64 x particles 50-400");
   app.add_option("--out", o->out, "output folder")->required();
   app.add_flag("--force", o->force, "overwrite existing outputs");
   app.callback([o, &app] {
     o->frames_given = app.count("--frames") > 0;
-    o->window_given = app.count("--window") > 0;
     if (!o->input.empty() && (app.count("--landmarks") || app.count("--sweep")))
       throw UserError("--landmarks and --sweep are the synthetic frame loop's; with --input the firmware tracks its pairs");
     if (o->input.empty() && (app.count("--camera") || app.count("--map") || app.count("--window") || app.count("--core")))
       throw UserError("--camera, --map, --window and --core go with --input");
     if (o->core != "iss" && app.count("--iss-clock-ratio")) throw UserError("--iss-clock-ratio goes with --core iss");
+    parse_window(o->window);  // a bad --window is named before any input is read
     run_budget_command(*o);
   });
 }

@@ -1,13 +1,14 @@
 // `omninav run`: the navigator on a video, a raw UYVY file, image files or a rendered folder;
 // writes poses.csv, tracks.csv, summary.json (and overlay.avi with --overlay) into --out.
 #include "host_ref/cli/command_registry.hpp"
+#include "host_ref/cli/window_option.hpp"
 #include "host_ref/navigator/navigator_run.hpp"
 
 #include "host_ref/common/user_error.hpp"
 
-#include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace omninav::cli {
@@ -22,16 +23,9 @@ void print_summary(const RunOptions& o, const nlohmann::json& s) {
 
 // --window auto | N
 void set_window(const std::string& text, RunOptions& o) {
-  if (text == "auto") {
-    o.auto_window = true;
-    return;
-  }
-  char* end = nullptr;
-  const long side = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || side < 6 || side > 128)
-    throw UserError("--window '" + text + "': expected auto or a side in [6, 128] pixels");
-  o.auto_window = false;
-  o.window_px = static_cast<int>(side);
+  const std::optional<int> side = parse_window(text);
+  o.auto_window = !side;
+  if (side) o.window_px = *side;
 }
 
 void add_run(CLI::App& app) {

@@ -148,7 +148,7 @@ void run_track(const TrackOptions& o) {
 void add_track(CLI::App& app) {
   auto o = std::make_shared<TrackOptions>();
   app.add_option("--input", o->input, "video, raw .uyvy (with --size), image files or rendered folder")->required();
-  app.add_option("--init", o->init, "initial window x,y,w,h (top-left and size, pixels) in the first frame")
+  app.add_option("--init", o->init, "initial window x,y,w,h (top-left and size, pixels) in the first frame tracked (--start-frame)")
       ->required();
   app.add_option("--out", o->out_dir, "output folder")->required();
   app.add_option("--tracker", o->tracker, "fmepf, pf, csrt, kcf, mosse or camshift")->capture_default_str();

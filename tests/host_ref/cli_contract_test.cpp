@@ -138,6 +138,7 @@ TEST(CliContract, ErrorsNameTheWordTheValueOrTheFileThatIsWrong) {
       {"table2 --trials 10 --seed -1", "--seed: a negative number"},
       {"vectors --out " + d + "/v --seed -1", "--seed: a negative number"},
       {"budget --input " + d + "/nope --out " + d + "/b", d + "/nope: no such file or folder"},
+      {"budget --input " + d + " --window big --out " + d + "/b", "--window 'big': expected auto or a side"},
       {"calibrate drive --input " + d + "/nope --out " + d + "/c.yaml", d + "/nope: no such file or folder"},
   };
   for (const auto& [args, message] : cases) {
@@ -155,6 +156,12 @@ TEST(CliContract, HelpShowsDefaultsAndRequiredOptions) {
   EXPECT_NE(budget.out.find("1024]=2"), std::string::npos) << budget.out;    // --landmarks default
   EXPECT_NE(budget.out.find("10000]=100"), std::string::npos) << budget.out;  // --particles default
   EXPECT_NE(budget.out.find("REQUIRED"), std::string::npos) << budget.out;
+  // --window defaults to auto (it showed "INT=16" while a budget without --window ran auto), and
+  // --frames says both of its defaults (10; with --input every frame) rather than "=10".
+  EXPECT_NE(budget.out.find("--window TEXT=auto"), std::string::npos) << budget.out;
+  EXPECT_EQ(budget.out.find("--window INT"), std::string::npos) << budget.out;
+  EXPECT_NE(budget.out.find("(default: 10; with --input: every frame"), std::string::npos) << budget.out;
+  EXPECT_EQ(budget.out.find("100000]=10"), std::string::npos) << budget.out;
   // An option whose description says its default shows no placeholder value (render --frames "=-1").
   const auto render = run_omninav("render --help", dir.string());
   EXPECT_NE(render.out.find("(default: the scenario's)"), std::string::npos) << render.out;
