@@ -90,7 +90,7 @@ namespace omninav::sc {
   X(other_recognition_cycles_per_visit, 3.0, "cycles", "count of fw_feature_shift.c's C over the class map (the kernels build the map and its count table): per mask pixel or box position its centroid rescans (a byte load, two predicated integer adds), best-box scan (4 table loads, 3 adds, a compare and select) and suppression visit, ~9 ops at ~3 a cycle") \
   X(other_recognition_cycles_per_window, 400.0, "cycles", "count of fw_feature_shift.c: a detection's bookkeeping (its centroid, moments and extent, the sort)") \
   X(localize_double_ops_per_landmark, 60.0, "ops", "count of fw_ml.c outside the iterations: measurement and closed-form seed per landmark") \
-  X(localize_double_ops_per_evaluation, 140.0, "ops", "count of fw_ml.c project_with_jacobian + linearize per landmark and pose: projection ~35, analytic Jacobian ~50, normal equations ~55 (its sqrt and atan2 are charged as calls)") \
+  X(localize_double_ops_per_evaluation, 155.0, "ops", "count of fw_ml.c project_with_jacobian + linearize per landmark and pose: projection ~35, analytic Jacobian ~50, normal equations ~55 (its sqrt and atan2 are charged as calls), and the candidate's heading turned by series (turn(), ~29 ops per pose of >= 2 landmarks: 15 per evaluation, an upper bound)") \
   X(frame_loop_double_ops, 60.0, "ops", "count of fw_frame_loop.c per frame: usable() per track, implausible_jump, Q8 <-> double conversions") \
   X(pose_encode_cycles, 800.0, "cycles", "count of pose_frame.c: 6 double -> fixed conversions in the RTS + CRC-16 over 28 bytes, 8 cycles a byte") \
   X(rts_float_op_cycles, 50.0, "cycles", "ASSUMPTION: a float op in the RTS (fw_model_from_hist's divisions: charged per bin by the kernel hook)") \

@@ -160,11 +160,10 @@ static void predict(uint32_t frame_index) {
   p.y = fw_last_fix.y + fw_velocity.y * frames;
   p.theta = fw_ml_wrap(fw_last_fix.theta + fw_velocity.theta * frames);
   fw_predicted.any = 1;
-  for (l = 0; l < fw_config.landmark_count; ++l) {
-    fw_predicted.listed[l] =
-        fw_ml_project(&fw_config.camera, &p, &fw_config.landmarks[l], &fw_predicted.u[l], &fw_predicted.v[l]);
+  fw_ml_project_all(&fw_config.camera, &p, fw_config.landmarks, fw_config.landmark_count, fw_predicted.u,
+                    fw_predicted.v, fw_predicted.listed);
+  for (l = 0; l < fw_config.landmark_count; ++l)
     fw_predicted.u[l] += fw_config.camera.chroma_delay_px; /* into the colour image the trackers see */
-  }
 }
 
 static int predicted(unsigned l) { return fw_predicted.any && fw_predicted.listed[l]; }

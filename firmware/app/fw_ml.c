@@ -7,12 +7,18 @@
 
 #define FW_PI 3.14159265358979323846
 #define MAX_ITERATIONS 100     /* ml_estimator.cpp */
-/* Converged when a step is below 1e-9 (m and rad), or an accepted step below 1e-7 (the next would
- * be ~1e-14, the iteration being quadratic there). The reference goes on to 1e-12 / 1e-10, which
- * costs the firmware rejected steps at the rounding level, each a projection of every landmark in
- * the RTS; either stops a million times below the pose frame's 1 mm and 0.01 deg. */
-#define STEP_TOLERANCE 1e-9
-#define SMALL_ACCEPTED_STEP 1e-7
+/* Converged when a proposed step is below 1e-6 (m and rad: it is not tried), or an accepted step
+ * below 1e-5 (the next would be ~1e-10, the iteration being quadratic there). The reference goes
+ * on to 1e-12 / 1e-10, which costs the firmware rejected steps at the rounding level (the cost
+ * of a candidate a rounding away from the optimum compares at random), each a projection of every
+ * landmark in the RTS; either stops a thousand times below the pose frame's 1 mm and 0.01 deg. */
+#define STEP_TOLERANCE 1e-6
+#define SMALL_ACCEPTED_STEP 1e-5
+/* Below this heading step (rad) a candidate's rotation is the current one's turned by the step,
+ * with sin and cos of the step from their series (sin to d^7, cos to d^8: remainders below
+ * d^9 / 9! and d^10 / 10!, under 1e-17 at 0.05 rad, i.e. below the rounding of a double), rather
+ * than two RTS calls. */
+#define SERIES_TURN 0.05
 
 /* Landmark projections with their Jacobian since the last fw_ml_take_evaluations (the budget
  * model charges the double arithmetic of each, fw_ml.h). */
@@ -110,6 +116,26 @@ static void rotate(const fw_ml_pose *p, rotated_pose *r) {
   r->st = sin(p->theta);
 }
 
+/* `to` = the pose `p`, whose heading is from's turned by d (wrapped or not: the rotation is the
+ * same); by the series for a small d (SERIES_TURN), else by rotate(). ~29 double operations
+ * instead of two transcendental calls, once per candidate pose, i.e. per linearization of its
+ * n >= 2 landmarks (systemc_model charges 15 of them with each evaluation, an upper bound). */
+static void turn(const rotated_pose *from, double d, const fw_ml_pose *p, rotated_pose *to) {
+  double d2, sd, cd;
+  if (!(d < SERIES_TURN && d > -SERIES_TURN)) {
+    rotate(p, to);
+    return;
+  }
+  d2 = d * d;
+  /* d - d^3/3! + d^5/5! - d^7/7! and 1 - d^2/2! + ... + d^8/8!, nested (the reciprocals fold at
+   * compile time: multiplications, no RTS division) */
+  sd = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
+  cd = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0) * (1.0 - d2 * (1.0 / 56.0))));
+  to->p = *p;
+  to->ct = from->ct * cd - from->st * sd;
+  to->st = from->st * cd + from->ct * sd;
+}
+
 /* The landmark's ray in the vehicle frame from the pose (pose_projection.cpp, landmark_ray). */
 static void landmark_ray(const fw_camera *c, const rotated_pose *p, const fw_landmark *l, double ray[3]) {
   const double dx = l->x_m - p->p.x, dy = l->y_m - p->p.y;
@@ -118,13 +144,17 @@ static void landmark_ray(const fw_camera *c, const rotated_pose *p, const fw_lan
   ray[2] = l->z_m - c->lens_height_m;
 }
 
-int fw_ml_project(const fw_camera *c, const fw_ml_pose *p, const fw_landmark *l, double *u, double *v) {
+void fw_ml_project_all(const fw_camera *c, const fw_ml_pose *p, const fw_landmark *landmarks, unsigned count,
+                       double *u, double *v, int *listed) {
   rotated_pose rp;
-  double ray[3], rho, omega;
+  unsigned l;
   rotate(p, &rp);
-  landmark_ray(c, &rp, l, ray);
-  if (!project_ray(c, ray, u, v, &rho, &omega)) return 0;
-  return !(*u < -0.5 || *v < -0.5 || *u > c->width - 0.5 || *v > c->height - 0.5);
+  for (l = 0; l < count; ++l) {
+    double ray[3], rho, omega;
+    landmark_ray(c, &rp, &landmarks[l], ray);
+    listed[l] = project_ray(c, ray, &u[l], &v[l], &rho, &omega) &&
+                !(u[l] < -0.5 || v[l] < -0.5 || u[l] > c->width - 0.5 || v[l] > c->height - 0.5);
+  }
 }
 
 /* The pixel of a landmark and d pixel / d (x, y, theta), analytically (the reference takes central
@@ -211,7 +241,7 @@ static int measure(const fw_site *s, const fw_observation *obs, int n, measured 
 
 /* corrected_closed_form.cpp: the rotation and translation that best carry the vehicle-frame
  * positions (Eq. 10) onto the map's, about their centroids. */
-static int closed_form(const fw_camera *c, const measured *m, int n, fw_ml_pose *p) {
+static int closed_form(const fw_camera *c, const measured *m, int n, rotated_pose *rp) {
   double vx[FW_MAX_LANDMARKS], vy[FW_MAX_LANDMARKS], mvx = 0, mvy = 0, mwx = 0, mwy = 0, cross = 0, dot = 0, theta, ct, st;
   int i;
   for (i = 0; i < n; ++i) {
@@ -236,9 +266,11 @@ static int closed_form(const fw_camera *c, const measured *m, int n, fw_ml_pose 
   theta = atan2(cross, dot);
   ct = cos(theta);
   st = sin(theta);
-  p->x = mwx - (ct * mvx - st * mvy);
-  p->y = mwy - (st * mvx + ct * mvy);
-  p->theta = fw_ml_wrap(theta);
+  rp->p.x = mwx - (ct * mvx - st * mvy);
+  rp->p.y = mwy - (st * mvx + ct * mvy);
+  rp->p.theta = fw_ml_wrap(theta);
+  rp->ct = ct; /* the seed's rotation, for its first linearization */
+  rp->st = st;
   return 1;
 }
 
@@ -248,14 +280,12 @@ typedef struct linearization {
   double normal[3][3], gradient[3], cost;
 } linearization;
 
-static int linearize(const fw_camera *c, const measured *m, int n, const fw_ml_pose *p, linearization *lin) {
-  rotated_pose rp;
+static int linearize(const fw_camera *c, const measured *m, int n, const rotated_pose *rp, linearization *lin) {
   int i, a, b;
   memset(lin, 0, sizeof *lin);
-  rotate(p, &rp);
   for (i = 0; i < n; ++i) {
     double u, v, j[2][3], r[2];
-    if (!project_with_jacobian(c, &rp, m[i].landmark, &u, &v, j)) return 0;
+    if (!project_with_jacobian(c, rp, m[i].landmark, &u, &v, j)) return 0;
     r[0] = m[i].u - u;
     r[1] = m[i].v - v;
     lin->cost += r[0] * r[0] + r[1] * r[1];
@@ -294,18 +324,15 @@ static int solve3(double a[3][3], const double b[3], double x[3]) {
   return is_finite(x[0]) && is_finite(x[1]) && is_finite(x[2]);
 }
 
-/* The Cramer-Rao bound at the pose (crlb.cpp): (sum J^T J / sigma^2)^-1; 0 when singular. */
-static int crlb(const fw_camera *c, const measured *m, int n, const fw_ml_pose *p, double sigma, double cov[3][3]) {
-  double f[3][3] = {{0}}, det, biggest = 0.0;
-  rotated_pose rp;
-  int i, a, b;
-  rotate(p, &rp);
-  for (i = 0; i < n; ++i) {
-    double j[2][3], u, v;
-    if (!project_with_jacobian(c, &rp, m[i].landmark, &u, &v, j)) return 0;
-    for (a = 0; a < 3; ++a)
-      for (b = 0; b < 3; ++b) f[a][b] += (j[0][a] * j[0][b] + j[1][a] * j[1][b]) / (sigma * sigma);
-  }
+/* The Cramer-Rao bound at the pose (crlb.cpp): (sum J^T J / sigma^2)^-1; 0 when singular. The
+ * sum J^T J is the normal matrix of the linearization at the fix, which ml_fix already has (the
+ * reference projects every landmark again for it: the same matrix to rounding). */
+static int crlb(double normal[3][3], double sigma, double cov[3][3]) {
+  double f[3][3], det, biggest = 0.0;
+  const double inv_var = 1.0 / (sigma * sigma);
+  int a, b;
+  for (a = 0; a < 3; ++a)
+    for (b = 0; b < 3; ++b) f[a][b] = normal[a][b] * inv_var;
   for (a = 0; a < 3; ++a)
     for (b = 0; b < 3; ++b) biggest = fabs(f[a][b]) > biggest ? fabs(f[a][b]) : biggest;
   det = f[0][0] * (f[1][1] * f[2][2] - f[1][2] * f[2][1]) - f[0][1] * (f[1][0] * f[2][2] - f[1][2] * f[2][0]) +
@@ -328,15 +355,17 @@ static int crlb(const fw_camera *c, const measured *m, int n, const fw_ml_pose *
 static int ml_fix(const fw_camera *c, const measured *m, int n, double sigma, fw_ml_pose *pose, double cov[3][3],
                   double *residual_rms) {
   linearization current, next;
+  rotated_pose at;
   double lambda = 1e-3;
   int converged = 0, iteration;
-  if (!closed_form(c, m, n, pose)) return POSE_STATUS_DEGENERATE_GEOMETRY;
-  if (!linearize(c, m, n, pose, &current)) return POSE_STATUS_NOT_CONVERGED;
+  if (!closed_form(c, m, n, &at)) return POSE_STATUS_DEGENERATE_GEOMETRY;
+  *pose = at.p;
+  if (!linearize(c, m, n, &at, &current)) return POSE_STATUS_NOT_CONVERGED;
   for (iteration = 0; iteration < MAX_ITERATIONS && !converged; ++iteration) {
     int accepted = 0;
     while (!accepted && lambda < 1e12) {
       double damped[3][3], delta[3], norm;
-      fw_ml_pose candidate;
+      rotated_pose candidate;
       int a, b;
       for (a = 0; a < 3; ++a)
         for (b = 0; b < 3; ++b) damped[a][b] = current.normal[a][b] * (a == b ? 1.0 + lambda : 1.0);
@@ -346,11 +375,16 @@ static int ml_fix(const fw_camera *c, const measured *m, int n, double sigma, fw
         converged = 1;
         break;
       }
-      candidate.x = pose->x + delta[0];
-      candidate.y = pose->y + delta[1];
-      candidate.theta = fw_ml_wrap(pose->theta + delta[2]);
+      {
+        fw_ml_pose p;
+        p.x = pose->x + delta[0];
+        p.y = pose->y + delta[1];
+        p.theta = fw_ml_wrap(pose->theta + delta[2]);
+        turn(&at, delta[2], &p, &candidate);
+      }
       if (linearize(c, m, n, &candidate, &next) && next.cost <= current.cost) {
-        *pose = candidate;
+        *pose = candidate.p;
+        at = candidate;
         current = next;
         lambda = lambda * 0.1 > 1e-9 ? lambda * 0.1 : 1e-9;
         accepted = 1;
@@ -362,7 +396,7 @@ static int ml_fix(const fw_camera *c, const measured *m, int n, double sigma, fw
     if (!accepted && !converged) break;
   }
   if (!converged) return POSE_STATUS_NOT_CONVERGED;
-  if (!crlb(c, m, n, pose, sigma, cov)) return POSE_STATUS_DEGENERATE_GEOMETRY;
+  if (!crlb(current.normal, sigma, cov)) return POSE_STATUS_DEGENERATE_GEOMETRY;
   *residual_rms = sqrt(current.cost / (2.0 * n));
   return is_finite(pose->x) && is_finite(pose->y) && is_finite(pose->theta) ? POSE_STATUS_OK : POSE_STATUS_NOT_CONVERGED;
 }

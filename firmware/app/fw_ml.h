@@ -33,9 +33,11 @@ typedef struct fw_ml_pose {
   double x, y, theta; /* metres, radians */
 } fw_ml_pose;
 
-/* The pixel where `landmark` appears from `pose` (algo's project_landmark): 1, or 0 beyond the
- * lens's field of view or off the sensor. */
-int fw_ml_project(const fw_camera *camera, const fw_ml_pose *pose, const fw_landmark *landmark, double *u, double *v);
+/* The pixels (u[l], v[l]) where each of the `count` landmarks appears from `pose` (algo's
+ * project_landmark), with the heading's cosine and sine computed once for all: listed[l] = 1, or 0
+ * beyond the lens's field of view or off the sensor. */
+void fw_ml_project_all(const fw_camera *camera, const fw_ml_pose *pose, const fw_landmark *landmarks, unsigned count,
+                       double *u, double *v, int *listed);
 
 /* The landmark's pixel is inside the usable area (multi_landmark_tracker.cpp, inside_usable_area):
  * on the sensor and at most camera->max_off_axis_deg off axis. */
