@@ -12,6 +12,7 @@ std::string work_kind_name(hal_work kind) {
     case HAL_WORK_LOCALIZE: return "localize";
     case HAL_WORK_POSE_OUTPUT: return "pose_output";
     case HAL_WORK_CENTROID: return "centroid";
+    case HAL_WORK_RESEED: return "reseed";
     default: return "work_" + std::to_string(static_cast<int>(kind));
   }
 }
@@ -38,6 +39,9 @@ double other_code_cycles(const Dm6437Params& p, const fw_tracker_tuning& tuning,
              n * p.other_reform_cycles_per_particle;
     case HAL_WORK_RESAMPLING:
       return p.other_step_cycles + items * p.other_resampling_cycles_per_particle;
+    case HAL_WORK_RESEED:  // items = particles drawn
+      return p.other_step_cycles +
+             items * (p.other_reseed_cycles_per_particle + p.other_reseed_float_ops_per_particle * p.rts_float_op_cycles);
     case HAL_WORK_LOCALIZE:  // items = landmarks used, size = projections with Jacobian (iterations, CRLB)
       return p.other_step_cycles + (items * p.localize_double_ops_per_landmark +
                                     size * p.localize_double_ops_per_evaluation) * p.rts_double_op_cycles;

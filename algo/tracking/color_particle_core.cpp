@@ -47,13 +47,15 @@ void ColorParticleCore::learn_model(const Frame& frame, double cx, double cy) {
 
 void ColorParticleCore::relearn(const Frame& frame, double cx, double cy) { learn_model(frame, cx, cy); }
 
+// The draws are quantized normals (quantized_gaussian.hpp), so the firmware draws the same ones
+// without evaluating a transcendental.
 void ColorParticleCore::reseed(float cx, float cy, float vx, float vy) {
   const float inv_n = 1.0f / static_cast<float>(size());
   for (int i = 0; i < size(); ++i) {
-    x_[i] = cx + params_.init_sigma_pos_px * rng_.gaussian();
-    y_[i] = cy + params_.init_sigma_pos_px * rng_.gaussian();
-    vx_[i] = vx + params_.init_sigma_vel_px * rng_.gaussian();
-    vy_[i] = vy + params_.init_sigma_vel_px * rng_.gaussian();
+    x_[i] = cx + params_.init_sigma_pos_px * rng_.quantized_gaussian();
+    y_[i] = cy + params_.init_sigma_pos_px * rng_.quantized_gaussian();
+    vx_[i] = vx + params_.init_sigma_vel_px * rng_.quantized_gaussian();
+    vy_[i] = vy + params_.init_sigma_vel_px * rng_.quantized_gaussian();
     w_[i] = inv_n;
   }
 }

@@ -1,8 +1,11 @@
 // The trackers' own random numbers: xorshift64* (Marsaglia 2003; Vigna's multiplier), uniform floats
-// from the top 24 bits, standard normals by the Box-Muller transform. Written out here rather than
+// from the top 24 bits, standard normals by the Box-Muller transform (Step 2's float draws) or
+// quantized to 1024 levels (the reseed draws, quantized_gaussian.hpp). Written out here rather than
 // taken from <random> so that a seed gives the same particles on every standard library (the std
 // distributions are implementation-defined) and so the DSP firmware can reproduce the stream.
 #pragma once
+
+#include "algo/tracking/quantized_gaussian.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -46,6 +49,10 @@ class XorshiftRng {
     has_spare_ = true;
     return static_cast<float>(r * std::cos(a));
   }
+
+  // Standard normal quantized to 1024 equiprobable levels, one 64-bit draw (quantized_gaussian.hpp:
+  // the reseed's draws, the same in the firmware; the Box-Muller spare is left as it is).
+  float quantized_gaussian() { return omninav::quantized_gaussian(next_u64()); }
 
  private:
   std::uint64_t state_ = 1;

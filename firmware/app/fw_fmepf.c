@@ -95,6 +95,11 @@ float fw_rng64_gaussian(fw_rng64 *rng) {
   return (float)(r * cos(a));
 }
 
+float fw_rng64_quantized_gaussian(fw_rng64 *rng) {
+  const int16_t q12 = fmepf_gauss_icdf_q12[rng64_next(rng) >> (64 - FMEPF_GAUSS_LUT_BITS)];
+  return fw_float_of_fixed(q12, FMEPF_GAUSS_FRAC_BITS); /* exact: |q12| < 2^14 */
+}
+
 /* The stream after `count` Gaussian draws whose values are not needed. */
 static void rng64_skip_gaussians(fw_rng64 *rng, int count) {
   if (count > 0 && rng->has_spare) {
@@ -192,16 +197,19 @@ static void weigh_particles(fw_fmepf *t, float inv_two_sigma_sq) {
 
 /* ---- Step 1 ----------------------------------------------------------------------------------- */
 
+/* color_particle_core.cpp, reseed: the draws are quantized normals, the arithmetic around them
+ * single-precision float as there (RTS calls, charged per particle with the work mark). */
 static void reseed(fw_fmepf *t, float cx, float cy, float vx, float vy) {
   const float inv_n = 1.0f / (float)t->n;
   int i;
   for (i = 0; i < t->n; ++i) {
-    t->x[i] = cx + TUNING_INIT_SIGMA_POS_PX * fw_rng64_gaussian(&t->rng);
-    t->y[i] = cy + TUNING_INIT_SIGMA_POS_PX * fw_rng64_gaussian(&t->rng);
-    t->vx[i] = vx + TUNING_INIT_SIGMA_VEL_PX * fw_rng64_gaussian(&t->rng);
-    t->vy[i] = vy + TUNING_INIT_SIGMA_VEL_PX * fw_rng64_gaussian(&t->rng);
+    t->x[i] = cx + TUNING_INIT_SIGMA_POS_PX * fw_rng64_quantized_gaussian(&t->rng);
+    t->y[i] = cy + TUNING_INIT_SIGMA_POS_PX * fw_rng64_quantized_gaussian(&t->rng);
+    t->vx[i] = vx + TUNING_INIT_SIGMA_VEL_PX * fw_rng64_quantized_gaussian(&t->rng);
+    t->vy[i] = vy + TUNING_INIT_SIGMA_VEL_PX * fw_rng64_quantized_gaussian(&t->rng);
     t->w[i] = inv_n;
   }
+  hal_work_done(HAL_WORK_RESEED, (uint32_t)t->n, 0);
 }
 
 static void add_pixel(float *hist, const hal_frame *f, int x, int y) {

@@ -22,9 +22,10 @@
  * single-precision float as in the reference: the C64x+ has no FPU, so each of these is a
  * run-time-support call (tens of cycles; ~40 float operations per particle and frame, ~0.1 ms per
  * track at 600 MHz), while the kernels carry the per-pixel work. The random stream is the
- * reference's xorshift64* (algo/tracking/xorshift_rng.hpp), Box-Muller in double for Step 1's
- * draws; Step 2's float draws, which the fixed kernels replace by their own, are skipped by
- * advancing the state (no transcendental is evaluated for them).
+ * reference's xorshift64* (algo/tracking/xorshift_rng.hpp); Step 1's and 4d's reseed draws are its
+ * quantized normals (a table load each, algo/tracking/quantized_gaussian.hpp); Step 2's float
+ * draws (Box-Muller), which the fixed kernels replace by their own, are skipped by advancing the
+ * state (no transcendental is evaluated for them).
  * Static memory only: sizes are FW_MAX_PARTICLES, FW_HIST_BINS, FW_FMEPF_MAX_WINDOW (checked at
  * init). 4b's ROI is copied into an L2 buffer by EDMA when it fits (18 KB: every ROI but the
  * widest widenings); the other kernels (centroid windows, particles outside the ROI, re-learning)
@@ -49,7 +50,8 @@ extern "C" {
 /* roi_match score-map entries held at once (int16, 16 KB of L2): a larger ROI is matched in bands. */
 #define FW_SCORE_MAP_POSITIONS 8192
 
-/* The reference's random numbers (xorshift_rng.hpp): xorshift64*, Box-Muller with a spare. */
+/* The reference's random numbers (xorshift_rng.hpp): xorshift64*, Box-Muller with a spare (Step 2's
+ * float draws, skipped), and the reseed's quantized normal (quantized_gaussian.hpp). */
 typedef struct fw_rng64 {
   uint64_t state;
   float spare;
@@ -59,6 +61,9 @@ typedef struct fw_rng64 {
 void fw_rng64_seed(fw_rng64 *rng, uint64_t seed);
 float fw_rng64_uniform(fw_rng64 *rng);
 float fw_rng64_gaussian(fw_rng64 *rng);
+/* A standard normal quantized to 1024 levels (algo/tracking/quantized_gaussian.hpp): the level of
+ * one draw's top 10 bits in fmepf_gauss_icdf_q12 (Q3.12), as a float; the spare is left alone. */
+float fw_rng64_quantized_gaussian(fw_rng64 *rng);
 
 typedef struct fw_fmepf {
   int ready;

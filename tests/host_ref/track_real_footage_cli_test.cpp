@@ -72,31 +72,42 @@ TEST(TrackRealFootage, FmepfReportsLostWhileTheTargetIsGoneAndIsOnItWhenOk) {
   fs::create_directories(root());
   const auto truth = load_truth(std::string(OMNINAV_SOURCE_DIR) + "/tests/host_ref/real_footage/vtest_red_jacket.csv");
   ASSERT_TRUE(truth.count(540) && truth.at(540));
-  const std::string out = (root() / "track").string();
-  // a 30 x 36 box centred on her jacket in frame 540 (truth 170,191)
-  const auto r = test::run_omninav(std::string("track --input ") + kVideo + " --start-frame 540 --init 155,173,30,36 --out " +
-                                       out,
-                                   root().string());
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto csv = eval::CsvTable::load(out + "/track.csv");
-  int ok_leaving = 0, ok_gone = 0, ok_back = 0;
-  for (std::size_t k = 0; k < csv.rows(); ++k) {
-    const int frame = static_cast<int>(csv.number(k, "frame"));
-    if (frame > 656) break;
-    if (csv.text(k, "status") != "ok") continue;
-    const auto t = truth.at(frame);
-    if (!t) {
-      ++ok_gone;
-      continue;
+  // a 30 x 36 box centred on her jacket in frame 540 (truth 170,191). Whether FMEPF takes her again
+  // at 605 depends on the random stream (her re-entry at the edge against the cloud left where she
+  // went out): measured on seeds 1-8, 6 take her back (not 1 and 3; with the former Box-Muller
+  // reseed draws 5, not 2, 3 and 7), so every seed must follow her out, never be `ok` while she is
+  // gone or on someone else, and most must be on her once she is back.
+  constexpr int kSeeds = 8;
+  int seeds_back = 0;
+  std::string out;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    out = (root() / ("track" + std::to_string(seed))).string();
+    const auto r = test::run_omninav(std::string("track --input ") + kVideo +
+                                         " --start-frame 540 --init 155,173,30,36 --seed " + std::to_string(seed) +
+                                         " --out " + out,
+                                     root().string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto csv = eval::CsvTable::load(out + "/track.csv");
+    int ok_leaving = 0, ok_gone = 0, ok_back = 0;
+    for (std::size_t k = 0; k < csv.rows(); ++k) {
+      const int frame = static_cast<int>(csv.number(k, "frame"));
+      if (frame > 656) break;
+      if (csv.text(k, "status") != "ok") continue;
+      const auto t = truth.at(frame);
+      if (!t) {
+        ++ok_gone;
+        continue;
+      }
+      const double cx = csv.number(k, "x") + (csv.number(k, "w") - 1) / 2, cy = csv.number(k, "y") + (csv.number(k, "h") - 1) / 2;
+      // Measured: at most 5.1 px while she leaves, 6.4 px once back; someone else is >= 15 px away.
+      EXPECT_LT(std::hypot(cx - t->first, cy - t->second), 10.0) << "seed " << seed << " frame " << frame;
+      (frame < 600 ? ok_leaving : ok_back) += 1;
     }
-    const double cx = csv.number(k, "x") + (csv.number(k, "w") - 1) / 2, cy = csv.number(k, "y") + (csv.number(k, "h") - 1) / 2;
-    // Measured: at most 5.1 px while she leaves, 6.4 px once back; someone else is >= 15 px away.
-    EXPECT_LT(std::hypot(cx - t->first, cy - t->second), 10.0) << "frame " << frame;
-    (frame < 600 ? ok_leaving : ok_back) += 1;
+    EXPECT_GE(ok_leaving, 33) << "seed " << seed << ": of 37 frames 541-577 (measured 37 on every seed)";
+    EXPECT_EQ(ok_gone, 0) << "seed " << seed << ": frames 578-604, she is out of the frame";
+    if (ok_back >= 40) ++seeds_back;  // of 52 frames 605-656 (measured 50 when back, 1 when not)
   }
-  EXPECT_GE(ok_leaving, 33) << "of 37 frames 541-577 (measured 37)";
-  EXPECT_EQ(ok_gone, 0) << "frames 578-604, she is out of the frame";
-  EXPECT_GE(ok_back, 40) << "of 52 frames 605-656 (measured 50)";
+  EXPECT_GE(seeds_back, 5) << "of " << kSeeds << " seeds on her again after 605 (measured 6)";
   std::ifstream summary(out + "/summary.json");
   const auto s = nlohmann::json::parse(summary);
   EXPECT_GT(s.at("target_only_share").get<double>(), 0.3);  // her red is her own (measured 0.6 at 430)

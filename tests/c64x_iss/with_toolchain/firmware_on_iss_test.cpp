@@ -68,10 +68,12 @@ TEST_F(FirmwareOnIss, TheMachineCodesUartBytesAreTheHostBuildsWhenNoFrameIsDropp
 // At the DM6437's own timing on GCC's code: the poses the firmware sends are those of the frames
 // budget.json lists as processed, and the first one is the host build's. The first frame's
 // whole-frame recognition (its class map and count table on the recognizer's kernels, the map's
-// rows EDMA'd into L2: fw_feature_shift.c) took 29.0 ms with zero-wait memory; with the L1D, L1P
-// and DDR2 timing (iss_memory_timing.hpp) it takes 41.7 ms (measured: 102720 L1D misses to DDR2 on
-// the recognizer's fw_ddr2_* buffers, 4.98 M stall cycles; 85111 L1P misses on .text in DDR2,
-// 3.13 M): past the 40 ms period, so the next frame is dropped.
+// rows EDMA'd into L2: fw_feature_shift.c) and the two tracks' Step 1 draws, with the L1D, L1P
+// and DDR2 timing (iss_memory_timing.hpp), take 29.7 ms (measured: 102805 L1D misses to DDR2 on
+// the recognizer's fw_ddr2_* buffers, 48 cycles each; 34636 L1P misses on .text in DDR2): inside
+// the 40 ms period, so no frame is dropped. (It was 41.7 ms and one frame dropped while Step 1 drew
+// its 400 normals per track by Box-Muller in newlib's soft double: log, sqrt, sin, cos per pair;
+// the draws are now quantized normals, a table load each: algo/tracking/quantized_gaussian.hpp.)
 TEST_F(FirmwareOnIss, AtTheChipsTimingEveryPoseSentIsOfAProcessedFrame) {
   const std::string out = scratch_ + "/iss1";
   const auto r = run_omninav("budget --input " + scratch_ + "/clip --core iss --out " + out, scratch_);
@@ -87,9 +89,9 @@ TEST_F(FirmwareOnIss, AtTheChipsTimingEveryPoseSentIsOfAProcessedFrame) {
   ASSERT_GE(uart.size(), kPoseBytes);
   EXPECT_EQ(uart.substr(0, kPoseBytes), host_uart_.substr(0, kPoseBytes));
   const double first = b["frames"][0]["latency_ms"].get<double>();
-  EXPECT_GT(first, 40.0);  // 41.7 ms measured
-  EXPECT_LT(first, 46.0);
-  EXPECT_EQ(b["frames_dropped"], 1);
+  EXPECT_GT(first, 26.0);  // 29.7 ms measured
+  EXPECT_LT(first, 34.0);
+  EXPECT_EQ(b["frames_dropped"], 0);
   // Each kind of miss was charged, at what its path costs (DDR2 line fills: hop, row, 64 bytes and
   // the L2 controller, ~48 cycles measured; uncached loads ~23; L1P fills ~37; L2 SRAM misses 4-10).
   const nlohmann::json& m = b["iss"]["memory"];
@@ -97,7 +99,7 @@ TEST_F(FirmwareOnIss, AtTheChipsTimingEveryPoseSentIsOfAProcessedFrame) {
     return m[kind]["stall_cycles"].get<double>() / m[kind]["count"].get<double>();
   };
   EXPECT_GT(m["l1d_miss_ddr2"]["count"].get<unsigned>(), 50000u);
-  EXPECT_GT(m["l1p_miss_ddr2"]["count"].get<unsigned>(), 40000u);
+  EXPECT_GT(m["l1p_miss_ddr2"]["count"].get<unsigned>(), 25000u);  // 34636 measured
   EXPECT_GT(m["ddr2_uncached_loads"]["count"].get<unsigned>(), 50000u);
   EXPECT_NEAR(per_miss("l1d_miss_ddr2"), 48.0, 12.0);
   EXPECT_NEAR(per_miss("ddr2_uncached_loads"), 23.0, 6.0);
