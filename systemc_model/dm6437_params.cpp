@@ -35,14 +35,9 @@ void validate_params(const Dm6437Params& p) {
       {"vpfe_lines_per_frame", p.vpfe_lines_per_frame}, {"vpfe_burst_bytes", p.vpfe_burst_bytes},
       {"uart_baud", p.uart_baud}, {"uart_bits_per_byte", p.uart_bits_per_byte},
       {"uart_fifo_bytes", p.uart_fifo_bytes}, {"pose_frame_bytes", p.pose_frame_bytes},
-      {"search_region_px", p.search_region_px}, {"window_px", p.window_px}, {"hist_bins", p.hist_bins},
       {"frame_rate", p.frame_rate}};
   for (const auto& [name, value] : positive) {
     if (!(value > 0.0)) throw std::invalid_argument(std::string("parameter ") + name + " must be > 0");
-  }
-  if (p.window_px > p.search_region_px) throw std::invalid_argument("window_px exceeds search_region_px");
-  if (p.search_region_px > p.vpfe_width || p.search_region_px > p.vpfe_height) {
-    throw std::invalid_argument("search_region_px exceeds the frame");
   }
   if (2.0 * p.vpfe_width > p.vpfe_line_clocks) throw std::invalid_argument("active line longer than the line");
   if (p.vpfe_height > p.vpfe_lines_per_frame) throw std::invalid_argument("more active lines than lines");

@@ -23,8 +23,6 @@ namespace omninav::sc {
   X(kernel_call_overhead_cycles, 40.0, "cycles", "ASSUMPTION: frame-loop C code around each kernel call") \
   X(edma_param_write_cycles, 8.0, "cycles", "ASSUMPTION: 8 PaRAM words over the configuration bus, 1 cycle each") \
   X(interrupt_entry_cycles, 100.0, "cycles", "ASSUMPTION: DSP/BIOS-style HWI dispatch to the frame-loop task") \
-  X(localize_cycles, 60000.0, "cycles", "ASSUMPTION: Eqs. 10-13 for 2 landmarks in emulated float (no FPU on C64x+), ~100 ops x ~300 cycles + atan2/sqrt") \
-  X(localize_cycles_per_extra_landmark, 8000.0, "cycles", "ASSUMPTION: unproject + one ML update per further landmark") \
   /* L2 SRAM */                                                                                    \
   X(l2_bytes, 131072.0, "B", "docs/dm6437_facts.md: L2 IRAM 128 KB at 0x10800000")                             \
   X(l2_banks, 8.0, "", "ASSUMPTION: L2 banking of the C64x+ megamodule (not found for DM6437)")     \
@@ -97,10 +95,7 @@ namespace omninav::sc {
   X(pose_encode_cycles, 800.0, "cycles", "count of pose_frame.c: 6 double -> fixed conversions in the RTS + CRC-16 over 28 bytes, 8 cycles a byte") \
   X(rts_float_op_cycles, 50.0, "cycles", "ASSUMPTION: a float op in the RTS (fw_model_from_hist's divisions: charged per bin by the kernel hook)") \
   X(pose_frame_bytes, 32.0, "B", "firmware/app/pose_frame.h: POSE_FRAME_BYTES")                      \
-  /* Frame loop (the tracker's work) */                                                            \
-  X(search_region_px, 60.0, "px", "ASSUMPTION: 60x60 search region around each track (2x the window)") \
-  X(window_px, 30.0, "px", "paper: 30x30 tracked region at 720x576 (docs/dm6437_facts.md)")                      \
-  X(hist_bins, 16.0, "bins per axis", "ASSUMPTION: 16x16 UV histogram (kernels allow 8/16/32)")       \
+  /* Video */ \
   X(frame_rate, 25.0, "frames/s", "docs/dm6437_facts.md: PAL 25 frames/s")
 
 struct Dm6437Params {
@@ -121,7 +116,7 @@ struct Dm6437Params {
 void set_param(Dm6437Params& params, const std::string& name, double value);
 
 // Throws std::invalid_argument when a parameter the model divides by, or counts with, is zero, or
-// when the sizes do not fit (window larger than the search region, region larger than the frame).
+// when the sizes do not fit (an active line or frame longer than the video's).
 void validate_params(const Dm6437Params& params);
 
 // {"name": {"value", "unit", "source"}} for every parameter.

@@ -1,4 +1,4 @@
-// The DM6437 as the budget sees it: VPFE, DDR2 controller, EDMA3 (CC + 3 TCs), L2 SRAM, UART and
+// The test bench of the peripheral models: VPFE, DDR2 controller, EDMA3 (CC + 3 TCs), L2 SRAM, UART and
 // the C64x+ core running a FrameLoop, wired through one address router per bus master.
 #pragma once
 

@@ -1,9 +1,10 @@
 // The seam between the model of the chip and the software that runs on it. The C64x+ core model
 // waits for the VD interrupt and calls FrameLoop::run_frame with the services a DM6437 program
 // has: run code (time from the kernel cycle model), program and trigger EDMA3 channels, wait for
-// their completion interrupts, store to L2, arm the UART's TX DMA. The budget's own loop
-// (TrackerFrameLoop) implements it today; the DM6437 firmware's frame loop can implement it
-// instead (its SystemC HAL backend), without touching the chip model.
+// their completion interrupts, store to L2, arm the UART's TX DMA. It is the test bench of the
+// VPFE, EDMA3, DDR2 and UART models (Dm6437Top, tests/systemc_model/): the tests drive those
+// models through it. The budget runs the firmware itself instead (firmware_top.hpp; the synthetic
+// frame loop that once implemented this seam is gone: it disagreed with the firmware).
 #pragma once
 
 #include "systemc_model/dm6437_params.hpp"

@@ -37,8 +37,9 @@ class Uart : public sc_core::sc_module {
   tlm_utils::multi_passthrough_target_socket<Uart> socket;  // every bus master's router binds it
   sc_core::sc_signal<bool> txd_busy;  // high while a byte is on the wire (VCD)
 
-  // flags == nullptr: the budget's own loop drives the UART by TX DMA without programming its
-  // registers (the bit time is then uart_baud); otherwise the registers decide and are checked.
+  // flags == nullptr: the models' test bench (Dm6437Top) drives the UART by TX DMA without
+  // programming its registers (the bit time is then uart_baud); otherwise the registers decide and
+  // are checked.
   Uart(sc_core::sc_module_name name, const Dm6437Params& params, TraceRecorder& trace, Edma3ChannelController& cc,
        ModelFlags* flags = nullptr);
 

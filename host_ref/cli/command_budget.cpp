@@ -10,14 +10,13 @@
 // (firmware/gcc, built by this build's tic6x-elf toolchain) on the instruction-set simulator in
 // the same model instead of its host build (systemc_model/iss_firmware.hpp).
 //
-// omninav budget [--landmarks N] [--particles N] [--frames K] [--sweep] [--ddr2-mhz F] [--seed S]
+// omninav budget --sweep [--tracks 2,4,8] [--sweep-particles 100] [--frames K] [--seed S] [--ddr2-mhz F]
 //                --out DIR [--force]
-// The SystemC frame budget of the DM6437. SystemC allows one elaboration per process, so every
-// configuration is its own run of the omninav-sc program found next to this executable: one run
-// with traces for the asked configuration (DIR/trace.json, DIR/budget.vcd), one per sweep point
-// (landmarks 1-64 x particles 50-400 with --sweep), and a search over landmarks at 100 particles
-// for the largest count that holds 25 frames/s. Writes DIR/budget.json (keys: docs/file_formats.md).
+// What the firmware costs per track: the same firmware-in-the-loop run on rendered scenes with N
+// landmarks in view, steady frames fitted per track (budget_sweep.hpp). Writes DIR/budget.json.
 #include "c64x_iss/built_elves.hpp"
+#include "firmware/app/fw_limits.h"
+#include "host_ref/cli/budget_sweep.hpp"
 #include "host_ref/cli/command_registry.hpp"
 #include "host_ref/cli/window_option.hpp"
 #include "host_ref/common/user_error.hpp"
@@ -53,8 +52,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BudgetOptions {
-  unsigned landmarks = 2, particles = 100, frames = 10, seed = 1;
+  unsigned particles = 100, frames = 20, seed = 1;
   double ddr2_mhz = 162.0;
+  std::vector<unsigned> tracks = {2, 4, 8}, sweep_particles = {100};  // --sweep
   bool sweep = false, force = false, verbose = false;
   std::string out;
   // Firmware in the loop.
@@ -63,6 +63,15 @@ struct BudgetOptions {
   bool frames_given = false;  // --frames with --input: at most this many (default: all)
   std::string core = "analytic";  // or "iss": the firmware's C64x+ ELF on the instruction-set simulator
   unsigned iss_clock_ratio = 1;    // --core iss: issue cycles per 594 MHz tick
+};
+
+// A scratch folder, removed however the command ends.
+struct RemovedOnExit {
+  fs::path dir;
+  ~RemovedOnExit() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
 };
 
 fs::path simulator_path() {
@@ -101,44 +110,6 @@ nlohmann::json read_json(const fs::path& path) {
   return nlohmann::json::parse(in);
 }
 
-std::vector<std::string> point_args(const BudgetOptions& o, unsigned landmarks, unsigned particles, unsigned frames,
-                                    const fs::path& dir, bool trace) {
-  std::vector<std::string> args = {"--landmarks", std::to_string(landmarks), "--particles", std::to_string(particles),
-                                   "--frames",    std::to_string(frames),    "--seed",      std::to_string(o.seed),
-                                   "--ddr2-mhz",  std::to_string(o.ddr2_mhz), "--out",      dir.string()};
-  if (!trace) args.push_back("--no-trace");
-  return args;
-}
-
-// One untraced sweep point: its budget.json.
-nlohmann::json run_point(const fs::path& sim, const BudgetOptions& o, unsigned landmarks, unsigned particles,
-                         const fs::path& scratch) {
-  const fs::path dir = scratch / ("l" + std::to_string(landmarks) + "_p" + std::to_string(particles));
-  run_simulator(sim, point_args(o, landmarks, particles, 4, dir, false));
-  return read_json(dir / "budget.json");
-}
-
-// Largest landmark count that holds 25 frames/s at 100 particles: doubling, then bisection (the
-// work grows with the count, so holding is monotone in it). Capped at omninav-sc's 1024.
-unsigned max_landmarks_at_100(const fs::path& sim, const BudgetOptions& o, const fs::path& scratch) {
-  auto holds = [&](unsigned n) { return run_point(sim, o, n, 100, scratch)["holds_25fps"].get<bool>(); };
-  if (!holds(1)) return 0;
-  unsigned good = 1, bad = 0;
-  for (unsigned n = 2; n <= 1024; n *= 2) {
-    if (!holds(n)) {
-      bad = n;
-      break;
-    }
-    good = n;
-  }
-  if (bad == 0) return good;
-  while (bad - good > 1) {
-    const unsigned mid = (good + bad) / 2;
-    (holds(mid) ? good : bad) = mid;
-  }
-  return good;
-}
-
 // ---- firmware in the loop ---------------------------------------------------------------------
 
 struct FirmwareInputs {
@@ -162,9 +133,10 @@ FirmwareInputs open_firmware_inputs(const BudgetOptions& o) {
   return in;
 }
 
-void run_firmware_budget_command(const BudgetOptions& o) {
-  const fs::path out(o.out);
-  for (const char* name : {"budget.json", "trace.json", "uart.bin"}) ensure_writable((out / name).string(), o.force);
+// Runs the firmware in the model over `input` (at most `max_frames` frames, 0: all) at `particles`;
+// writes out/budget.json, trace.json and uart.bin and returns the budget.
+nlohmann::json run_firmware_budget(const BudgetOptions& o, const std::string& input, unsigned particles,
+                                   unsigned max_frames, const fs::path& out) {
   std::string iss_elf;
   if (o.core == "iss") {
     iss_elf = c64x::firmware_elf();
@@ -173,9 +145,11 @@ void run_firmware_budget_command(const BudgetOptions& o) {
                       (iss_elf.empty() ? std::string("this build found no tic6x-elf toolchain") : iss_elf + " is missing") +
                       "; ./dev toolchain, then ./dev build)");
   }
-  FirmwareInputs in = open_firmware_inputs(o);
+  BudgetOptions opened = o;
+  opened.input = input;
+  FirmwareInputs in = open_firmware_inputs(opened);
   FirmwareRunOptions options;
-  options.particles = static_cast<int>(o.particles);
+  options.particles = static_cast<int>(particles);
   const std::optional<int> window = parse_window(o.window);
   options.auto_window = !window;
   if (window) options.window_px = *window;
@@ -185,13 +159,7 @@ void run_firmware_budget_command(const BudgetOptions& o) {
   fs::create_directories(out);
   const fs::path scratch = out / ".budget_scratch";
   fs::create_directories(scratch);
-  struct Cleanup {
-    fs::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup{scratch};
+  const RemovedOnExit cleanup{scratch};
   {
     std::ofstream site_file(scratch / "site.bin", std::ios::binary);
     site_file.write(reinterpret_cast<const char*>(&site), sizeof site);
@@ -205,7 +173,7 @@ void run_firmware_budget_command(const BudgetOptions& o) {
                     " frames; the DM6437's PAL capture takes up to 720x576 (and the firmware at least 96x96)");
   {
     std::ofstream frames(scratch / "frames.uyvy", std::ios::binary);
-    while (!o.frames_given || count < o.frames) {
+    while (max_frames == 0 || count < max_frames) {
       std::optional<Frame> frame = in.source->next();
       if (!frame) break;
       const cv::Mat& m = frame->uyvy;
@@ -215,20 +183,26 @@ void run_firmware_budget_command(const BudgetOptions& o) {
     if (!frames) throw UserError("cannot write " + (scratch / "frames.uyvy").string());
   }
   if (count < 2) throw UserError(in.source->name() + ": the budget needs at least 2 frames");
-  const nlohmann::json input = {{"input", o.input}, {"camera", o.camera}, {"map", o.map}};
+  const nlohmann::json what = {{"input", input}, {"camera", o.camera}, {"map", o.map}};
   std::vector<std::string> args = {"--firmware-frames", (scratch / "frames.uyvy").string(),
                                    "--size", std::to_string(width) + "x" + std::to_string(height),
                                    "--sequence-frames", std::to_string(count),
                                    "--frames", std::to_string(count),
                                    "--site", (scratch / "site.bin").string(),
                                    "--ddr2-mhz", std::to_string(o.ddr2_mhz),
-                                   "--input-json", input.dump(),
+                                   "--input-json", what.dump(),
                                    "--out", out.string()};
   if (o.verbose) args.push_back("--verbose");
   if (!iss_elf.empty()) args.insert(args.end(), {"--iss-elf", iss_elf, "--iss-clock-ratio", std::to_string(o.iss_clock_ratio)});
   setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);
   run_simulator(sim, args);
-  const nlohmann::json budget = read_json(out / "budget.json");
+  return read_json(out / "budget.json");
+}
+
+void run_firmware_budget_command(const BudgetOptions& o) {
+  const fs::path out(o.out);
+  for (const char* name : {"budget.json", "trace.json", "uart.bin"}) ensure_writable((out / name).string(), o.force);
+  const nlohmann::json budget = run_firmware_budget(o, o.input, o.particles, o.frames_given ? o.frames : 0, out);
   const nlohmann::json& worst = budget["worst_frame"];
   std::cout << "budget: " << budget["frames"].size() << " frames, " << budget["frames_dropped"].get<unsigned>()
             << " dropped; latency p99 " << budget["latency_ms"]["p99"] << " ms, steady p99 "
@@ -236,51 +210,53 @@ void run_firmware_budget_command(const BudgetOptions& o) {
             << worst["work"].get<std::string>() << ", " << worst["latency_ms"] << " ms) -> " << o.out << "\n";
 }
 
-void run_budget_command(const BudgetOptions& o) {
-  if (!o.input.empty()) {
-    run_firmware_budget_command(o);
-    return;
-  }
+void run_sweep_command(const BudgetOptions& o) {
+  SweepRequest request;
+  request.tracks = o.tracks;
+  request.particles = o.sweep_particles;
+  request.frames = o.frames;
+  request.seed = o.seed;
+  request.ddr2_mhz = o.ddr2_mhz;
+  check_sweep_request(request);
   const fs::path out(o.out);
   const fs::path budget_path = out / "budget.json";
   ensure_writable(budget_path.string(), o.force);
-  ensure_writable((out / "trace.json").string(), o.force);
-  ensure_writable((out / "budget.vcd").string(), o.force);
-  const fs::path sim = simulator_path();
-  setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);  // one SystemC banner per sweep point is noise
+  (void)simulator_path();  // before any rendering
   fs::create_directories(out);
-  const fs::path scratch = out / "points";
-  run_simulator(sim, point_args(o, o.landmarks, o.particles, o.frames, out, true));
-  nlohmann::json budget = read_json(budget_path);
-  nlohmann::json sweep = nlohmann::json::array();
-  if (o.sweep) {
-    for (unsigned particles : {50u, 100u, 200u, 300u, 400u}) {
-      for (unsigned landmarks : {1u, 2u, 4u, 8u, 16u, 24u, 32u, 40u, 48u, 56u, 64u}) {
-        const nlohmann::json point = run_point(sim, o, landmarks, particles, scratch);
-        sweep.push_back({{"landmarks", landmarks},
-                         {"particles", particles},
-                         {"latency_ms_p99", point["latency_ms"]["p99"]},
-                         {"processing_ms_p99", point["processing_ms"]["p99"]},
-                         {"holds_25fps", point["holds_25fps"]}});
-      }
-    }
-  }
-  budget["sweep"] = sweep;
-  budget["max_landmarks_at_25fps_100_particles"] = max_landmarks_at_100(sim, o, scratch);
-  fs::remove_all(scratch);
+  const fs::path scratch = out / ".sweep_scratch";
+  const RemovedOnExit cleanup{scratch};
+  const nlohmann::json budget =
+      run_budget_sweep(request, scratch.string(), [&](const std::string& scene, unsigned particles, const std::string& dir) {
+        return run_firmware_budget(o, scene, particles, 0, dir);
+      });
   write_text_file(budget_path.string(), budget.dump(1) + "\n");
-  std::cout << "latency p99 " << budget["latency_ms"]["p99"].get<double>() << " ms, holds 25 fps: "
-            << (budget["holds_25fps"].get<bool>() ? "yes" : "no") << ", max landmarks at 100 particles: "
-            << budget["max_landmarks_at_25fps_100_particles"].get<unsigned>() << "\n";
+  const nlohmann::json& fit = budget["fit"];
+  std::cout << "sweep: " << budget["points"].size() << " firmware runs; fixed " << fit["fixed_cycles"] << " + "
+            << fit["per_track_cycles"] << " cycles per track";
+  if (!fit["per_track_particle_cycles"].is_null()) std::cout << " (+ " << std::llround(fit["per_track_particle_cycles"].get<double>()) << " per particle)";
+  std::cout << "; tracks x 100 particles at 25 frames/s: " << budget["tracks_at_25fps_100_particles"] << " -> " << o.out
+            << "\n";
 }
 
 void add_budget(CLI::App& app) {
   auto o = std::make_shared<BudgetOptions>();
-  app.add_option("--landmarks", o->landmarks, "landmarks tracked per frame")->check(CLI::Range(1u, 1024u));
-  app.add_option("--particles", o->particles, "particles per landmark")->check(CLI::Range(1u, 10000u));
-  app.add_option("--frames", o->frames, "frames to simulate (default: 10; with --input: every frame, or at most this many)")
-      ->check(CLI::Range(2u, 100000u));
   app.add_option("--input", o->input, "firmware in the loop: rendered folder, raw .uyvy file, video or image files");
+  app.add_flag("--sweep", o->sweep,
+               "instead of --input: the firmware in the loop on rendered scenes with --tracks landmarks in view, "
+               "cycles fitted per track");
+  app.add_option("--particles", o->particles, "with --input: particles per landmark")
+      ->check(CLI::Range(4u, static_cast<unsigned>(FW_MAX_PARTICLES)))
+      ->capture_default_str();
+  app.add_option("--tracks", o->tracks, "with --sweep: track counts, comma-separated, each 2.." + std::to_string(FW_MAX_TRACKS))
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--sweep-particles", o->sweep_particles,
+                 "with --sweep: particle counts, comma-separated (two or more: a per-particle cost is fitted too)")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--frames", o->frames, "with --input: at most this many (default all); with --sweep: frames per point")
+      ->check(CLI::Range(2u, 100000u))
+      ->capture_default_str();
   app.add_option("--camera", o->camera, "camera YAML (default: the rendered folder's camera.yaml)");
   app.add_option("--map", o->map, "landmark map YAML (default: the rendered folder's map.yaml)");
   app.add_option("--window", o->window,
@@ -298,24 +274,29 @@ void add_budget(CLI::App& app) {
       ->check(CLI::Range(1u, 64u))
       ->capture_default_str();
   app.add_flag("--verbose", o->verbose, "keep SystemC's own info messages");
-  app.add_option("--seed", o->seed, "random seed: the synthetic tracks' motion, or with --input the firmware's particles");
-  app.add_option("--ddr2-mhz", o->ddr2_mhz, "DDR2 clock in MHz (EVM: 162)")->check(CLI::Range(50.0, 800.0));
-  app.add_flag("--sweep", o->sweep, "sweep landmarks 1-64 x particles 50-400");
+  app.add_option("--seed", o->seed, "the firmware's seed (as run --seed)")->capture_default_str();
+  app.add_option("--ddr2-mhz", o->ddr2_mhz, "DDR2 clock in MHz (EVM: 162)")->check(CLI::Range(50.0, 800.0))->capture_default_str();
   app.add_option("--out", o->out, "output folder")->required();
   app.add_flag("--force", o->force, "overwrite existing outputs");
   app.callback([o, &app] {
     o->frames_given = app.count("--frames") > 0;
-    if (!o->input.empty() && (app.count("--landmarks") || app.count("--sweep")))
-      throw UserError("--landmarks and --sweep are the synthetic frame loop's; with --input the firmware tracks its pairs");
-    if (o->input.empty() && (app.count("--camera") || app.count("--map") || app.count("--window") || app.count("--core")))
-      throw UserError("--camera, --map, --window and --core go with --input");
+    if (o->input.empty() == !o->sweep) throw UserError("budget: give --input (a sequence) or --sweep (rendered scenes)");
+    if (o->sweep && (app.count("--particles") || app.count("--camera") || app.count("--map") || app.count("--window") ||
+                     app.count("--core")))
+      throw UserError("--particles, --camera, --map, --window and --core go with --input (--sweep: --sweep-particles)");
+    if (!o->sweep && (app.count("--tracks") || app.count("--sweep-particles")))
+      throw UserError("--tracks and --sweep-particles go with --sweep; with --input the firmware tracks what it sees");
     if (o->core != "iss" && app.count("--iss-clock-ratio")) throw UserError("--iss-clock-ratio goes with --core iss");
     parse_window(o->window);  // a bad --window is named before any input is read
-    run_budget_command(*o);
+    if (o->sweep) {
+      run_sweep_command(*o);
+    } else {
+      run_firmware_budget_command(*o);
+    }
   });
 }
 
-const CommandRegistration reg{"budget", "SystemC frame budget of the DM6437 (latency, breakdown, utilization, sweep)",
+const CommandRegistration reg{"budget", "The firmware in the SystemC model of the DM6437: every frame budgeted (--input), or its cost per track (--sweep)",
                               add_budget};
 
 }  // namespace

@@ -1,18 +1,15 @@
-// omninav-sc: one budget simulation of the DM6437 per process (SystemC allows one elaboration).
-// libsystemc provides main() and calls sc_main. `omninav budget` runs this program, once per
-// configuration, and assembles the sweep.
-//   omninav-sc --landmarks N --particles N --frames K [--seed S] [--ddr2-mhz F]
-//              [--set name=value ...] [--no-trace] [--verbose] --out DIR
-// writes DIR/budget.json (one configuration), and unless --no-trace DIR/trace.json and
-// DIR/budget.vcd.
+// omninav-sc: one firmware-in-the-loop budget of the DM6437 per process (SystemC allows one
+// elaboration). libsystemc provides main() and calls sc_main. `omninav budget` runs this program,
+// once per sequence (and once per point of its --sweep).
 //   omninav-sc --firmware-frames FILE --size WxH --sequence-frames N --site FILE --frames K
-//              [--input-json TEXT] [--iss-elf ELF [--iss-clock-ratio K]] [--set name=value ...] [--verbose] --out DIR
+//              [--input-json TEXT] [--iss-elf ELF [--iss-clock-ratio K]] [--ddr2-mhz F] [--set name=value ...]
+//              [--verbose] --out DIR
 // runs the firmware itself in the model over the raw UYVY frames (the site table is the fw_site
 // `omninav budget --input` wrote) and writes DIR/budget.json, DIR/trace.json (the worst frame) and
 // DIR/uart.bin; with --iss-elf the firmware's C64x+ ELF runs on the ISS (iss_firmware.hpp) instead
 // of its host build. Bad input: one line on stderr, exit status 2; a run a register model stopped
 // (model_flags in budget.json): exit status 4.
-#include "systemc_model/budget_run.hpp"
+#include "systemc_model/dm6437_params.hpp"
 #include "systemc_model/firmware_budget.hpp"
 
 #include <CLI/CLI.hpp>
@@ -88,25 +85,22 @@ int run_firmware(const omninav::sc::Dm6437Params& params, const std::string& fra
 int sc_main(int argc, char* argv[]) {
   using namespace omninav::sc;
   CLI::App app{"omninav-sc: SystemC/TLM-2.0 frame budget of the DM6437 (one configuration per run)"};
-  BudgetConfig config;
+  Dm6437Params params;
+  unsigned frames = 0;
   std::string out_dir;
   std::vector<std::string> sets;
-  bool no_trace = false, verbose = false;
+  bool verbose = false;
   std::string firmware_frames, size, site_path, input_json;
   unsigned sequence_frames = 0;
-  app.add_option("--landmarks", config.loop.landmarks, "landmarks tracked per frame")->check(CLI::Range(1u, 1024u));
-  app.add_option("--particles", config.loop.particles, "particles per landmark")->check(CLI::Range(1u, 10000u));
-  app.add_option("--frames", config.frames, "frames to simulate")->check(CLI::Range(2u, 10000u));
-  app.add_option("--seed", config.loop.seed, "seed of the track motion");
-  app.add_option("--ddr2-mhz", config.params.ddr2_mhz, "DDR2 clock (MHz)")->check(CLI::Range(50.0, 800.0));
+  app.add_option("--frames", frames, "frames to budget")->required()->check(CLI::Range(2u, 100000u));
+  app.add_option("--ddr2-mhz", params.ddr2_mhz, "DDR2 clock (MHz)")->check(CLI::Range(50.0, 800.0));
   app.add_option("--set", sets, "override a parameter of dm6437_params.hpp: name=value");
-  app.add_flag("--no-trace", no_trace, "write budget.json only (sweeps)");
   app.add_option("--out", out_dir, "output folder")->required();
   app.add_flag("--verbose", verbose, "keep SystemC's own info messages");
-  app.add_option("--firmware-frames", firmware_frames, "firmware in the loop: raw UYVY frames");
-  app.add_option("--size", size, "WxH of those frames");
-  app.add_option("--sequence-frames", sequence_frames, "frames in that file");
-  app.add_option("--site", site_path, "the firmware's site table (fw_site bytes)");
+  app.add_option("--firmware-frames", firmware_frames, "raw UYVY frames")->required();
+  app.add_option("--size", size, "WxH of those frames")->required();
+  app.add_option("--sequence-frames", sequence_frames, "frames in that file")->required();
+  app.add_option("--site", site_path, "the firmware's site table (fw_site bytes)")->required();
   app.add_option("--input-json", input_json, "what the frames are (recorded in budget.json)");
   std::string iss_elf;
   app.add_option("--iss-elf", iss_elf, "firmware in the loop on the C64x+ ISS: the firmware's tic6x-elf ELF");
@@ -121,16 +115,10 @@ int sc_main(int argc, char* argv[]) {
   if (!verbose) sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   try {
     // The firmware counts frames in cycles of the clock its HAL is written for (dm6437_regs.h).
-    if (!firmware_frames.empty()) config.params.cpu_mhz = 594.0;
-    apply_overrides(config.params, sets);
-    if (!firmware_frames.empty()) return run_firmware(config.params, firmware_frames, size, sequence_frames, site_path,
-                                                      config.frames, input_json, iss_elf, iss_clock_ratio, out_dir);
-    const std::filesystem::path dir(out_dir);
-    std::filesystem::create_directories(dir);
-    if (!no_trace) config.vcd_path = (dir / "budget").string();
-    const BudgetOutput result = run_budget(config);
-    write_json(dir / "budget.json", result.budget);
-    if (!no_trace) write_json(dir / "trace.json", result.trace);
+    params.cpu_mhz = 594.0;
+    apply_overrides(params, sets);
+    return run_firmware(params, firmware_frames, size, sequence_frames, site_path, frames, input_json, iss_elf,
+                        iss_clock_ratio, out_dir);
   } catch (const std::invalid_argument& e) {
     std::cerr << "omninav-sc: error: " << e.what() << "\n";
     return 2;
@@ -138,5 +126,4 @@ int sc_main(int argc, char* argv[]) {
     std::cerr << "omninav-sc: internal error: " << e.what() << "\n";
     return 3;
   }
-  return 0;
 }

@@ -1,6 +1,6 @@
 // `omninav budget --input`: the firmware in the DM6437 model over a rendered clip, end to end
 // through the CLI, beside `omninav run --engine firmware` (the firmware's host build) on the same
-// frames and seed - and how the command fails.
+// frames and seed; `omninav budget --sweep` at small track counts - and how the command fails.
 #include "tests/host_ref/cli_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -93,7 +93,7 @@ TEST_F(BudgetCli, RefusesWhatItCannotDoInOneLine) {
   const std::string clip = scratch_ + "/clip";
   for (const std::string& args :
        {"budget --input " + scratch_ + "/nothing_here --out " + scratch_ + "/x",
-        "budget --input " + clip + " --landmarks 4 --out " + scratch_ + "/x",
+        "budget --input " + clip + " --tracks 4 --out " + scratch_ + "/x",
         "budget --input " + clip + " --particles 500 --out " + scratch_ + "/x",
         "budget --camera " + clip + "/camera.yaml --out " + scratch_ + "/x"}) {
     const auto r = run_omninav(args, scratch_);
@@ -107,6 +107,59 @@ TEST_F(BudgetCli, RefusesWhatItCannotDoInOneLine) {
   const auto r = run_omninav("budget --input " + clip + " --out " + scratch_ + "/kept", scratch_);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(slurp(scratch_ + "/kept/budget.json"), "mine\n");
+  fs::remove_all(scratch_);
+}
+
+// The sweep: the firmware in the loop on ring scenes with 2 and 3 landmarks in view, short.
+TEST_F(BudgetCli, SweepFitsWhatTheFirmwareCostsPerTrack) {
+  const std::string out = scratch_ + "/sweep";
+  const auto r = run_omninav("budget --sweep --tracks 2,3 --frames 8 --out " + out, scratch_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(test::line_count(r.out), 1) << r.out;
+  std::ifstream in(out + "/budget.json");
+  const nlohmann::json b = nlohmann::json::parse(in);
+  ASSERT_EQ(b["points"].size(), 2u);
+  for (const auto& p : b["points"]) {
+    // After the first frame's recognition every landmark of the ring is tracked.
+    EXPECT_GE(p["steady_frames"].get<unsigned>(), 5u) << p.dump();
+    EXPECT_EQ(p["frames_dropped"], 0) << p.dump();
+    EXPECT_EQ(p["particles"], 100);
+  }
+  // Measured (seed 1, 100 particles): 2 tracks 339 k cycles (0.57 ms at 594 MHz), 3 tracks 493 k a
+  // steady frame: a third track costs one tracker's frame more (153 k), and the fit says so.
+  const double two = b["points"][0]["steady_cycles_p50"], three = b["points"][1]["steady_cycles_p50"];
+  EXPECT_GT(three - two, 80e3);
+  EXPECT_LT(three - two, 200e3);
+  const nlohmann::json& fit = b["fit"];
+  EXPECT_TRUE(fit["per_track_particle_cycles"].is_null());  // one particle count
+  EXPECT_GT(fit["per_track_cycles_at_100_particles"].get<double>(), 80e3);
+  EXPECT_LT(fit["per_track_cycles_at_100_particles"].get<double>(), 200e3);
+  // 40 ms at 594 MHz hold well over the firmware's 8 trackers, far fewer than 1000.
+  EXPECT_EQ(b["frame_cycles_at_25fps"], 23760000);
+  EXPECT_GT(b["tracks_at_25fps_100_particles"].get<int>(), 8);
+  EXPECT_LT(b["tracks_at_25fps_100_particles"].get<int>(), 1000);
+  EXPECT_TRUE(b["tracks_256_100_particles"]["estimate"].get<bool>());
+  if (b["l2"].contains("tracker_bytes_per_track")) {  // a build with the C64x+ toolchain
+    EXPECT_GE(b["l2"]["tracks_fit_estimate"].get<unsigned>(), 8u);  // the 8 built fit
+    EXPECT_LE(b["l2"]["l2_used_bytes"].get<unsigned>(), 131072u);
+  }
+  EXPECT_FALSE(fs::exists(out + "/.sweep_scratch"));
+  fs::remove_all(scratch_);
+}
+
+TEST_F(BudgetCli, SweepRefusesBadCountsInOneLine) {
+  for (const std::string& args :
+       {std::string("budget --sweep --tracks 1,2"), std::string("budget --sweep --tracks 2,9"),
+        std::string("budget --sweep --tracks 4"), std::string("budget --sweep --tracks 2,x"),
+        std::string("budget --sweep --sweep-particles 200"), std::string("budget --sweep --frames 3"),
+        std::string("budget --sweep --particles 50"), std::string("budget --sweep-particles 50 --input ") + scratch_ + "/clip",
+        std::string("budget --sweep --input ") + scratch_ + "/clip"}) {
+    const auto r = run_omninav(args + " --out " + scratch_ + "/bad", scratch_);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(test::line_count(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("omninav: error: ", 0), 0u) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(scratch_ + "/bad/budget.json"));
   fs::remove_all(scratch_);
 }
 

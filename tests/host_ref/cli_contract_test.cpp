@@ -98,7 +98,7 @@ TEST(CliContract, BadInputsOfEveryKindAreOneLineAndStatus2) {
       "run --input " + d + " --out " + d + "/o --particles many",
       "table2 --trials 1.5",
       // value out of range
-      "budget --landmarks 0 --out " + d + "/b",
+      "budget --sweep --tracks 0,2 --out " + d + "/b",
       "cycles --window 1",
       "run --input " + d + " --out " + d + "/o --camera " + camera + " --map " + map + " --window 3",
       // missing file
@@ -153,8 +153,8 @@ TEST(CliContract, HelpShowsDefaultsAndRequiredOptions) {
   const fs::path dir = scratch("cli_contract_help");
   const auto budget = run_omninav("budget --help", dir.string());
   ASSERT_EQ(budget.status, 0);
-  EXPECT_NE(budget.out.find("1024]=2"), std::string::npos) << budget.out;    // --landmarks default
-  EXPECT_NE(budget.out.find("10000]=100"), std::string::npos) << budget.out;  // --particles default
+  EXPECT_NE(budget.out.find("=[2,4,8]"), std::string::npos) << budget.out;  // --tracks default
+  EXPECT_NE(budget.out.find("128]=100"), std::string::npos) << budget.out;   // --particles default
   EXPECT_NE(budget.out.find("REQUIRED"), std::string::npos) << budget.out;
   // --window defaults to auto (it showed "INT=16" while a budget without --window ran auto), and
   // --frames says both of its defaults (10; with --input every frame) rather than "=10".

@@ -1,0 +1,40 @@
+// `omninav budget --sweep`: what the FIRMWARE costs per track. For each track count N it renders a
+// scene with N landmarks in view (a ring around the zenith, the vehicle turning slowly in place
+// under it: budget_sweep_scene.cpp), runs the firmware in the DM6437 model on it at each particle
+// count (the same firmware-in-the-loop run as `budget --input`), takes the steady frames (every
+// one of the N tracks updated, no recognition), and fits each point's median processing cycles to
+//   cycles = fixed + N x (per_track + particles x per_track_particle)
+// (per_track_particle only when more than one particle count was run). From the fit: how many
+// tracks x 100 particles hold 25 frames/s, and what 256 would need (an ESTIMATE, named as such);
+// from the firmware's C64x+ ELF: one track's L2 state and how many tracks fit in L2.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace omninav::cli {
+
+struct SweepRequest {
+  std::vector<unsigned> tracks;     // each 2..FW_MAX_TRACKS
+  std::vector<unsigned> particles;  // each FW's 4..FW_MAX_PARTICLES
+  unsigned frames = 20;             // frames budgeted per point (the first ones recognize)
+  uint32_t seed = 1;
+  double ddr2_mhz = 162.0;
+};
+
+// Throws UserError (one line) for a request the firmware cannot run.
+void check_sweep_request(const SweepRequest& request);
+
+// Runs the firmware in the model on a rendered folder at one particle count; returns its budget.json.
+using SweepPointRunner =
+    std::function<nlohmann::json(const std::string& scene_dir, unsigned particles, const std::string& out_dir)>;
+
+// The sweep's budget.json (docs/file_formats.md); renders and runs under `scratch`.
+nlohmann::json run_budget_sweep(const SweepRequest& request, const std::string& scratch,
+                                const SweepPointRunner& run_point);
+
+}  // namespace omninav::cli
