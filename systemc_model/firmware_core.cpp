@@ -201,17 +201,49 @@ void FirmwareCore::work_done(hal_work kind, uint32_t items, uint32_t size) {
   if (kind == HAL_WORK_RECOGNITION && current_ != nullptr) current_->recognition = true;
   spend(work_kind_name(kind), other_code_cycles(params_, site_.tuning, kind, items, size),
         current_ ? &current_->other_cycles : nullptr);
+  if (kind == HAL_WORK_RECOGNITION) {
+    // The recognizer's C reads its class map and count table in DDR2 (fw_ddr2_*): line fills at
+    // recognition_ddr2_lines_per_visit, in address order (their rows follow each other).
+    const auto lines = static_cast<unsigned long>(items * params_.recognition_ddr2_lines_per_visit);
+    const double start = now_ns();
+    for (unsigned long k = 0; k < lines; ++k) {
+      ddr2_line(recognition_reads_at_, false);
+      recognition_reads_at_ += l1d_.line_bytes();
+    }
+    if (lines > 0) {
+      trace_.span("core", "recognition_ddr2_fills", start, now_ns());
+      if (current_ != nullptr) current_->stall_ns["recognition_ddr2_fills"] += now_ns() - start;
+    }
+  }
   in_firmware_ = was;
+}
+
+void FirmwareCore::ddr2_line(uint64_t key, bool write) {
+  // .ddr2data follows the code in DDR2_CODE (0x80030000 in the C64x+ ELF, ~3.7 MB).
+  constexpr uint32_t kDdr2DataBase = 0x80030000u, kDdr2DataBytes = 0x00390000u;
+  const uint32_t line = l1d_.line_bytes();
+  const auto offset = static_cast<uint32_t>(key % kDdr2DataBytes) / line * line;
+  std::vector<uint8_t> bytes(line, 0);
+  tlm::tlm_generic_payload trans;
+  sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+  trans.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+  trans.set_address(kDdr2DataBase + offset);
+  trans.set_data_ptr(bytes.data());
+  trans.set_data_length(line);
+  trans.set_streaming_width(line);
+  trans.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  socket->b_transport(trans, delay);
+  sc_core::wait(delay);
 }
 
 void FirmwareCore::charge_kernel(const char* kernel, unsigned long cycles, std::initializer_list<Span> data) {
   sample_stack();
   const bool was = in_firmware_;
   in_firmware_ = false;
-  // L1D misses on the data the kernel reads (all of it in L2 SRAM on the chip, dm6437.cmd).
   const uint32_t line = l1d_.line_bytes();
   double stall_cycles = 0.0;
   unsigned misses = 0;
+  std::vector<uint32_t> ddr2_fills, ddr2_stores;  // L1D model addresses (l1d_address_map.hpp)
   for (const Span& s : data) {
     uint32_t from = 0;
     try {
@@ -220,17 +252,41 @@ void FirmwareCore::charge_kernel(const char* kernel, unsigned long cycles, std::
       stop("core", std::string(kernel) + ": " + e.what());
     }
     for (uint32_t at = from / line * line; at < from + s.bytes; at += line) {
+      if (s.memory == Memory::ddr2_write) {  // L1D allocates on reads only: stores go to DDR2
+        ddr2_stores.push_back(at);
+        continue;
+      }
       if (l1d_.touch(at, 1) == 0) continue;
+      if (s.memory == Memory::ddr2_read) {
+        ddr2_fills.push_back(at);
+        continue;
+      }
       stall_cycles += misses == 0 ? params_.l1d_miss_l2_cycles : params_.l1d_miss_pipelined_cycles;
       ++misses;
     }
   }
   if (current_ != nullptr) ++current_->kernel_calls[kernel];
-  spend(kernel, static_cast<double>(cycles), current_ ? &current_->kernel_cycles : nullptr);
-  if (stall_cycles > 0.0) {
+  // Line fills from DDR2 stall the core, one after the other.
+  if (!ddr2_fills.empty()) {
     const double start = now_ns();
+    for (uint32_t at : ddr2_fills) ddr2_line(at, false);
+    trace_.span("core", std::string(kernel) + "_ddr2_fills", start, now_ns());
+    if (current_ != nullptr) current_->stall_ns[std::string(kernel) + "_ddr2_fills"] += now_ns() - start;
+  }
+  // Stores drain to DDR2 while the kernel computes: the call takes the longer of the two.
+  const double start = now_ns(), kernel_ns = static_cast<double>(cycles) * params_.cpu_period_ns();
+  for (uint32_t at : ddr2_stores) ddr2_line(at, true);
+  const double drained = now_ns() - start;
+  if (drained < kernel_ns) sc_core::wait(sc_core::sc_time(kernel_ns - drained, sc_core::SC_NS));
+  if (current_ != nullptr) {
+    current_->kernel_cycles[kernel] += static_cast<double>(cycles);
+    if (drained > kernel_ns) current_->stall_ns[std::string(kernel) + "_ddr2_store_drain"] += drained - kernel_ns;
+  }
+  trace_.span("core", kernel, start, now_ns());
+  if (stall_cycles > 0.0) {
+    const double l1d_start = now_ns();
     spend("l1d_stall", stall_cycles, nullptr);
-    if (current_ != nullptr) current_->stall_ns["l1d_stall"] += now_ns() - start;
+    if (current_ != nullptr) current_->stall_ns["l1d_stall"] += now_ns() - l1d_start;
   }
   in_firmware_ = was;
 }

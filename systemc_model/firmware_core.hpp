@@ -85,10 +85,15 @@ class FirmwareCore : public sc_core::sc_module {
   void frame_handed(const hal_frame& frame);
   void work_done(hal_work kind, uint32_t items, uint32_t size);
   // A kernel call: its modelled cycles and the data it reads, for L1D: `bytes` from byte `offset`
-  // of the buffer the kernel got as its argument `base` (l1d_address_map.hpp).
+  // of the buffer the kernel got as its argument `base` (l1d_address_map.hpp). Data in L2 SRAM
+  // misses L1D at l1d_miss_*_cycles; the recognizer's buffers in cacheable DDR2 (fw_feature_shift.c's
+  // fw_ddr2_*, dm6437.cmd .ddr2data: L2 is all SRAM, so nothing caches DDR2 but L1D) are line fills
+  // through the DDR2 model on a miss (ddr2_read), or stores drained to it (ddr2_write).
+  enum class Memory { l2, ddr2_read, ddr2_write };
   struct Span {
     const void* base;
     size_t offset, bytes;
+    Memory memory = Memory::l2;
   };
   void charge_kernel(const char* kernel, unsigned long cycles, std::initializer_list<Span> data);
   // A libm call at `cycles`; with_arithmetic: plus the double arithmetic that surrounds such calls
@@ -119,6 +124,10 @@ class FirmwareCore : public sc_core::sc_module {
   void run();
   void spend(const std::string& category, double cycles, std::map<std::string, double>* into);
   void transact(tlm::tlm_command command, uint32_t address, uint32_t& value);
+  // One L1D line between the core and DDR2 through the bus (its time passes); `key` (an L1D model
+  // address, the same in every build) picks the DDR2_CODE address in the .ddr2data buffers' place
+  // (dm6437.cmd), so neighbours share DDR2 rows.
+  void ddr2_line(uint64_t key, bool write);
   void poll_wait(uint32_t address);
   [[noreturn]] void halt();
   std::string poll_category(uint32_t address) const;
@@ -144,6 +153,7 @@ class FirmwareCore : public sc_core::sc_module {
   bool in_firmware_ = false;
   std::function<void()> program_;
   uint64_t next_l2_window_ = 0;
+  uint64_t recognition_reads_at_ = 0;  // where the recognizer's C reads DDR2 next (work_done)
   // Polling detection.
   uint32_t last_read_address_ = 0, last_read_value_ = 0;
   bool stored_since_read_ = true;

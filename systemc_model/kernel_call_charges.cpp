@@ -69,14 +69,17 @@ int __real_class_map_uyvy(const uint8_t*, int, int, int, int, int, const uint8_t
 int __real_box_counts_rows(const uint8_t*, int, int, int, int, int32_t*, int);
 
 // The recognizer's kernels (fw_feature_shift.c): the frame rows they read (the L2 band the
-// firmware EDMA'd, or the DDR2 frame), the map rows and the table rows above.
+// firmware EDMA'd), the class map they write and the table rows box_counts_rows reads and writes,
+// which lie in cacheable DDR2 (fw_ddr2_mask, fw_ddr2_counts; dm6437.cmd .ddr2data).
 int __wrap_class_map_uyvy(const uint8_t* uyvy, int stride, int x0, int y0, int w, int h, const uint8_t* box,
                           uint8_t* mask, int mask_stride) {
   if (FirmwareCore* core = charging(); core != nullptr && class_map_uyvy_check(x0, y0, w, h, mask_stride) == 0) {
     c64x_kernel_plan plan;
     cm_class_map_uyvy_plan(x0, static_cast<unsigned>(w), static_cast<unsigned>(h), &plan);
+    using Memory = FirmwareCore::Memory;
     core->charge_kernel("class_map_uyvy", plan_cycles(plan),
-                        {{uyvy, static_cast<size_t>(y0) * stride + 2u * static_cast<size_t>(x0 & ~1), static_cast<size_t>(h) * stride}});
+                        {{uyvy, static_cast<size_t>(y0) * stride + 2u * static_cast<size_t>(x0 & ~1), static_cast<size_t>(h) * stride},
+                         {mask, 0, static_cast<size_t>(h) * mask_stride, Memory::ddr2_write}});
   }
   return nested([&] { return __real_class_map_uyvy(uyvy, stride, x0, y0, w, h, box, mask, mask_stride); });
 }
@@ -87,10 +90,12 @@ int __wrap_box_counts_rows(const uint8_t* map, int map_stride, int w, int y_from
     c64x_kernel_plan plan;
     const auto rows = static_cast<size_t>(y_to - y_from);
     cm_box_counts_rows_plan(static_cast<unsigned>(w), static_cast<unsigned>(rows), &plan);
+    using Memory = FirmwareCore::Memory;
+    const size_t row_bytes = counts_stride * sizeof(int32_t);
     core->charge_kernel("box_counts_rows", plan_cycles(plan),
-                        {{map, static_cast<size_t>(y_from) * map_stride, rows * map_stride},
-                         {counts, static_cast<size_t>(y_from) * counts_stride * sizeof(int32_t),
-                          (rows + 1) * counts_stride * sizeof(int32_t)}});
+                        {{map, static_cast<size_t>(y_from) * map_stride, rows * map_stride, Memory::ddr2_read},
+                         {counts, static_cast<size_t>(y_from) * row_bytes, row_bytes, Memory::ddr2_read},  // the row above the first
+                         {counts, static_cast<size_t>(y_from + 1) * row_bytes, rows * row_bytes, Memory::ddr2_write}});
   }
   return nested([&] { return __real_box_counts_rows(map, map_stride, w, y_from, y_to, counts, counts_stride); });
 }
