@@ -42,19 +42,28 @@ bool steady(const nlohmann::json& frame, unsigned tracks) {
          calls(frame, "class_map_uyvy") == 0;
 }
 
+// A frame's work in cycles: its kernels, its other code and its stalls (EDMA waits, L1D and DDR2),
+// not the time between the VD and the frame's start (after a dropped frame the firmware may start a
+// frame late: that is latency, not work).
+double work_cycles(const nlohmann::json& frame, double cpu_mhz) {
+  double stalls_us = 0.0;
+  for (const auto& [name, us] : frame["stalls_us"].items()) stalls_us += us.get<double>();
+  return frame["kernel_cycles_total"].get<double>() + frame["other_cycles_total"].get<double>() + stalls_us * cpu_mhz;
+}
+
 nlohmann::json point_summary(const nlohmann::json& budget, unsigned tracks, unsigned particles, double cpu_mhz,
                              std::vector<double>& steady_cycles) {
   std::vector<double> processing, latency;
   for (const auto& f : budget["frames"]) {
     if (!steady(f, tracks)) continue;
     processing.push_back(f["processing_ms"].get<double>());
+    steady_cycles.push_back(work_cycles(f, cpu_mhz));
     if (!f["latency_ms"].is_null()) latency.push_back(f["latency_ms"].get<double>());
   }
   if (processing.empty())
     throw UserError("budget --sweep: the firmware never tracked all " + std::to_string(tracks) +
                     " landmarks of the ring scene in one frame (" + std::to_string(budget["frames"].size()) +
                     " frames); try more --frames");
-  for (double ms : processing) steady_cycles.push_back(ms * cpu_mhz * 1e3);
   auto stats = [](const std::vector<double>& v) {
     return v.empty() ? nlohmann::json(nullptr)
                      : nlohmann::json{{"p50", nearest_rank(v, 50)}, {"p99", nearest_rank(v, 99)},

@@ -25,12 +25,12 @@ def sweep_plot(sweep, png):
     for particles in sorted({p["particles"] for p in sweep["points"]}):
         row = sorted((p for p in sweep["points"] if p["particles"] == particles), key=lambda p: p["tracks"])
         xs = [p["tracks"] for p in row]
-        ax.plot(xs, [p["steady_cycles_p50"] / 1e3 for p in row], "o", label=f"{particles} particles (median steady frame)")
+        ax.plot(xs, [p["steady_cycles_p50"] / 1e3 for p in row], "o", label=f"{particles} particles (median steady frame's work)")
         slope = fit["per_track_cycles"] + particles * (fit["per_track_particle_cycles"] or 0.0)
         ax.plot([0, max(xs)], [fit["fixed_cycles"] / 1e3, (fit["fixed_cycles"] + max(xs) * slope) / 1e3], "--",
                 linewidth=0.8)
     ax.set_xlabel("tracks (landmarks in view, all tracked)")
-    ax.set_ylabel("k cycles per steady frame (594 MHz)")
+    ax.set_ylabel("k cycles of work per steady frame (594 MHz)")
     ax.set_title("The firmware in the loop: a steady frame's cycles against its tracks, and the fit")
     ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
@@ -47,9 +47,10 @@ def sweep_section(sweep):
              f"`omninav budget --sweep --tracks {','.join(map(str, c['tracks']))} --sweep-particles "
              f"{','.join(map(str, c['particles']))} --frames {c['frames']}`: the firmware in the loop (the same run as "
              f"`budget --input`) on rendered scenes with N landmarks in view ({c['scene']}); a steady frame is "
-             f"{c['steady_frame']}. The synthetic frame loop that used to answer this "
+             f"{c['steady_frame']}; its work is its kernels, other code and stalls in cycles (the time from the VD to "
+             "the frame's start is latency, not work: after a dropped frame the firmware can start frames late). The synthetic frame loop that used to answer this "
              "(`systemc_model/tracker_frame_loop.cpp`) is gone: it disagreed with the firmware (0.21 vs 0.89 ms).", "",
-             "| tracks | particles | steady frames | steady frame p50 (k cycles) | p50 / max (ms) | steady latency p50 (ms) | frames dropped (all frames) | worst frame |",
+             "| tracks | particles | steady frames | steady frame work p50 (k cycles) | VD to frame end p50 / max (ms) | steady latency p50 (ms) | frames dropped (all frames) | worst frame |",
              "|---|---|---|---|---|---|---|---|"]
     for p in sweep["points"]:
         w = p["worst_frame"]
@@ -59,7 +60,7 @@ def sweep_section(sweep):
                      f"{sl['p50']:.3f} | {p['frames_dropped']} | {w['frame']} ({w['work']}, {w['latency_ms']:.1f} ms) |")
     ppc = fit["per_track_particle_cycles"]
     lines += ["", "![sweep](frame_budget_sweep.png)", "",
-              f"Fit ({fit['model']}, least squares over the {fit['samples']} points' median steady frames, worst point "
+              f"Fit ({fit['model']}, least squares over the {fit['samples']} points' median steady frames' work, worst point "
               f"{fit['max_residual_pct']:.1f}% off): fixed **{fit['fixed_cycles']}** cycles, per track "
               f"**{fit['per_track_cycles']}**" + (f" + **{ppc:.0f}** per particle" if ppc is not None else "") +
               f"; at 100 particles **{fit['per_track_cycles_at_100_particles']}** cycles "
