@@ -35,12 +35,18 @@ unsigned calls(const nlohmann::json& frame, const char* kernel) {
   return c.contains(kernel) ? c[kernel].get<unsigned>() : 0u;
 }
 
-// A steady frame of N tracks: tracking work, each of the N trackers updated once (one
-// particle_weights call per update), no recognition kernel.
-bool steady(const nlohmann::json& frame, unsigned tracks) {
+// A frame of N tracks: tracking work, each of the N trackers updated once (one particle_weights
+// call per update), no recognition kernel.
+bool tracking_all(const nlohmann::json& frame, unsigned tracks) {
   return !frame["dropped"].get<bool>() && frame["work"] == "tracking" && calls(frame, "particle_weights") == tracks &&
          calls(frame, "class_map_uyvy") == 0;
 }
+
+// A tracker that reseeds its particles draws Gaussians (log, sin and cos in the RTS): an event of
+// that frame, not a cost of every track; such frames are counted apart.
+bool reseeds(const nlohmann::json& frame) { return frame["other_cycles"].contains("rts_log"); }
+
+bool steady(const nlohmann::json& frame, unsigned tracks) { return tracking_all(frame, tracks) && !reseeds(frame); }
 
 // A frame's work in cycles: its kernels, its other code and its stalls (EDMA waits, L1D and DDR2),
 // not the time between the VD and the frame's start (after a dropped frame the firmware may start a
@@ -53,8 +59,9 @@ double work_cycles(const nlohmann::json& frame, double cpu_mhz) {
 
 nlohmann::json point_summary(const nlohmann::json& budget, unsigned tracks, unsigned particles, double cpu_mhz,
                              std::vector<double>& steady_cycles) {
-  std::vector<double> processing, latency;
+  std::vector<double> processing, latency, reseed_cycles;
   for (const auto& f : budget["frames"]) {
+    if (tracking_all(f, tracks) && reseeds(f)) reseed_cycles.push_back(work_cycles(f, cpu_mhz));
     if (!steady(f, tracks)) continue;
     processing.push_back(f["processing_ms"].get<double>());
     steady_cycles.push_back(work_cycles(f, cpu_mhz));
@@ -76,6 +83,9 @@ nlohmann::json point_summary(const nlohmann::json& budget, unsigned tracks, unsi
           {"steady_processing_ms", stats(processing)},
           {"steady_latency_ms", stats(latency)},
           {"steady_cycles_p50", std::llround(nearest_rank(steady_cycles, 50))},
+          {"reseed_frames", reseed_cycles.size()},
+          {"reseed_cycles_p50",
+           reseed_cycles.empty() ? nlohmann::json(nullptr) : nlohmann::json(std::llround(nearest_rank(reseed_cycles, 50)))},
           {"frames_dropped", budget["frames_dropped"]},
           {"work_frames", budget["work_frames"]},
           {"latency_ms", budget["latency_ms"]},
@@ -227,7 +237,8 @@ nlohmann::json run_budget_sweep(const SweepRequest& request, const std::string& 
             {"seed", request.seed},
             {"cpu_mhz", cpu_mhz},
             {"ddr2_mhz", request.ddr2_mhz},
-            {"steady_frame", "tracking work, every track updated (one particle_weights call each), no recognition"},
+            {"steady_frame", "tracking work, every track updated (one particle_weights call each), no recognition, no "
+                             "reseed (no Gaussian draws: rts_log); reseeding frames counted apart"},
             {"parameters", parameters}}},
           {"points", points},
           {"fit", fit},

@@ -2,7 +2,7 @@
 // scene with N landmarks in view (a ring around the zenith, the vehicle turning slowly in place
 // under it: budget_sweep_scene.cpp), runs the firmware in the DM6437 model on it at each particle
 // count (the same firmware-in-the-loop run as `budget --input`), takes the steady frames (every
-// one of the N tracks updated, no recognition), and fits each point's median work cycles (kernels,
+// one of the N tracks updated, no recognition, no tracker reseeding), and fits each point's median work cycles (kernels,
 // other code and stalls: budget_sweep.cpp, work_cycles) to
 //   cycles = fixed + N x (per_track + particles x per_track_particle)
 // (per_track_particle only when more than one particle count was run). From the fit: how many

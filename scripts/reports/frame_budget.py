@@ -50,14 +50,16 @@ def sweep_section(sweep):
              f"{c['steady_frame']}; its work is its kernels, other code and stalls in cycles (the time from the VD to "
              "the frame's start is latency, not work: after a dropped frame the firmware can start frames late). The synthetic frame loop that used to answer this "
              "(`systemc_model/tracker_frame_loop.cpp`) is gone: it disagreed with the firmware (0.21 vs 0.89 ms).", "",
-             "| tracks | particles | steady frames | steady frame work p50 (k cycles) | VD to frame end p50 / max (ms) | steady latency p50 (ms) | frames dropped (all frames) | worst frame |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| tracks | particles | steady frames | steady frame work p50 (k cycles) | VD to frame end p50 / max (ms) | steady latency p50 (ms) | reseeding frames, their work p50 (k cycles) | frames dropped (all frames) | worst frame |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for p in sweep["points"]:
         w = p["worst_frame"]
         sp, sl = p["steady_processing_ms"], p["steady_latency_ms"]
         lines.append(f"| {p['tracks']} | {p['particles']} | {p['steady_frames']} of {p['frames']} | "
                      f"{p['steady_cycles_p50'] / 1e3:.0f} | {sp['p50']:.3f} / {sp['max']:.3f} | "
-                     f"{sl['p50']:.3f} | {p['frames_dropped']} | {w['frame']} ({w['work']}, {w['latency_ms']:.1f} ms) |")
+                     f"{sl['p50']:.3f} | {p['reseed_frames']}" +
+                     (f", {p['reseed_cycles_p50'] / 1e3:.0f}" if p['reseed_cycles_p50'] is not None else "") +
+                     f" | {p['frames_dropped']} | {w['frame']} ({w['work']}, {w['latency_ms']:.1f} ms) |")
     ppc = fit["per_track_particle_cycles"]
     lines += ["", "![sweep](frame_budget_sweep.png)", "",
               f"Fit ({fit['model']}, least squares over the {fit['samples']} points' median steady frames' work, worst point "
