@@ -22,7 +22,7 @@ namespace omninav::cli {
 struct SweepRequest {
   std::vector<unsigned> tracks;     // each 2..FW_MAX_TRACKS
   std::vector<unsigned> particles;  // each FW's 4..FW_MAX_PARTICLES
-  unsigned frames = 20;             // frames budgeted per point (the first ones recognize)
+  unsigned frames = 10;             // frames budgeted per point (the first ones recognize)
   uint32_t seed = 1;
   double ddr2_mhz = 162.0;
 };

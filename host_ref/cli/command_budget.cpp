@@ -52,7 +52,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BudgetOptions {
-  unsigned particles = 100, frames = 20, seed = 1;
+  unsigned particles = 100, frames = 10, seed = 1;
   double ddr2_mhz = 162.0;
   std::vector<unsigned> tracks = {2, 4, 8}, sweep_particles = {100};  // --sweep
   bool sweep = false, force = false, verbose = false;
@@ -254,9 +254,9 @@ void add_budget(CLI::App& app) {
                  "with --sweep: particle counts, comma-separated (two or more: a per-particle cost is fitted too)")
       ->delimiter(',')
       ->capture_default_str();
-  app.add_option("--frames", o->frames, "with --input: at most this many (default all); with --sweep: frames per point")
-      ->check(CLI::Range(2u, 100000u))
-      ->capture_default_str();
+  app.add_option("--frames", o->frames,
+                 "frames (default: 10; with --input: every frame, or at most this many; with --sweep: per point)")
+      ->check(CLI::Range(2u, 100000u));
   app.add_option("--camera", o->camera, "camera YAML (default: the rendered folder's camera.yaml)");
   app.add_option("--map", o->map, "landmark map YAML (default: the rendered folder's map.yaml)");
   app.add_option("--window", o->window,
