@@ -245,6 +245,15 @@ void FirmwareCore::charge_kernel(const char* kernel, unsigned long cycles, std::
   unsigned misses = 0;
   std::vector<uint32_t> ddr2_fills, ddr2_stores;  // L1D model addresses (l1d_address_map.hpp)
   for (const Span& s : data) {
+    if (s.memory == Memory::ddr2_write) {
+      // L1D allocates on reads only: stores go to DDR2, one line after the other from a cursor (the
+      // class map arrives a band at a time, each at its own pointer: not a buffer of the address map).
+      for (size_t at = 0; at < s.bytes; at += line) {
+        ddr2_stores.push_back(static_cast<uint32_t>(ddr2_stores_at_));
+        ddr2_stores_at_ += line;
+      }
+      continue;
+    }
     uint32_t from = 0;
     try {
       from = l1d_addresses_.address(s.base, s.offset, s.bytes);
@@ -252,10 +261,6 @@ void FirmwareCore::charge_kernel(const char* kernel, unsigned long cycles, std::
       stop("core", std::string(kernel) + ": " + e.what());
     }
     for (uint32_t at = from / line * line; at < from + s.bytes; at += line) {
-      if (s.memory == Memory::ddr2_write) {  // L1D allocates on reads only: stores go to DDR2
-        ddr2_stores.push_back(at);
-        continue;
-      }
       if (l1d_.touch(at, 1) == 0) continue;
       if (s.memory == Memory::ddr2_read) {
         ddr2_fills.push_back(at);

@@ -153,7 +153,7 @@ class FirmwareCore : public sc_core::sc_module {
   bool in_firmware_ = false;
   std::function<void()> program_;
   uint64_t next_l2_window_ = 0;
-  uint64_t recognition_reads_at_ = 0;  // where the recognizer's C reads DDR2 next (work_done)
+  uint64_t recognition_reads_at_ = 0, ddr2_stores_at_ = 0;  // where the recognizer's C reads DDR2 next (work_done)
   // Polling detection.
   uint32_t last_read_address_ = 0, last_read_value_ = 0;
   bool stored_since_read_ = true;
