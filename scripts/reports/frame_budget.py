@@ -61,6 +61,9 @@ def sweep_section(sweep):
                      (f", {p['reseed_cycles_p50'] / 1e3:.0f}" if p['reseed_cycles_p50'] is not None else "") +
                      f" | {p['frames_dropped']} | {w['frame']} ({w['work']}, {w['latency_ms']:.1f} ms) |")
     ppc = fit["per_track_particle_cycles"]
+    dropping = [f"{p['tracks']} x {p['particles']}" for p in sweep["points"] if p["frames_dropped"]]
+    reseeding = [f"{p['reseed_cycles_p50'] / 1e3:.0f} k cycles ({p['tracks']} x {p['particles']})"
+                 for p in sweep["points"] if p["reseed_cycles_p50"] is not None]
     lines += ["", "![sweep](frame_budget_sweep.png)", "",
               f"Fit ({fit['model']}, least squares over the {fit['samples']} points' median steady frames' work, worst point "
               f"{fit['max_residual_pct']:.1f}% off): fixed **{fit['fixed_cycles']}** cycles, per track "
@@ -69,9 +72,11 @@ def sweep_section(sweep):
               f"({fit['per_track_cycles_at_100_particles'] / mhz / 1e3:.3f} ms) per track.", "",
               f"- **Tracks x 100 particles that hold 25 frames/s** (a steady frame within "
               f"{sweep['frame_cycles_at_25fps']} cycles, 40 ms at {mhz:.0f} MHz): **{at_25}**, from the fit "
-              "(extrapolated beyond the firmware's FW_MAX_TRACKS = 8 that were run). Recognition frames are not in "
-              "it: the first frame recognizes every landmark over the whole frame and at 8 landmarks drops the "
-              "frame after it (table above)."]
+              "(extrapolated beyond the firmware's FW_MAX_TRACKS = 8 that were run). Neither recognition nor reseeding "
+              "frames are in it (table above): the first frame recognizes every landmark over the whole frame" +
+              (" and drops the frame after it at " + ", ".join(dropping) if dropping else ", and no point dropped a frame") +
+              ("; a frame in which trackers reseed costs " + ", ".join(reseeding) if reseeding else "; no tracker reseeded") +
+              "."]
     if "tracker_bytes_per_track" in l2:
         lines.append(f"- **L2 limit**: one tracker's state is {l2['tracker_bytes_per_track']} B (fw_trackers in the "
                      f"firmware's C64x+ ELF / {l2['tracks_built']}); the image uses {l2['l2_used_bytes']} of "
