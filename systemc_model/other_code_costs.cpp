@@ -13,6 +13,7 @@ std::string work_kind_name(hal_work kind) {
     case HAL_WORK_POSE_OUTPUT: return "pose_output";
     case HAL_WORK_CENTROID: return "centroid";
     case HAL_WORK_RESEED: return "reseed";
+    case HAL_WORK_LEARN_MODEL: return "learn_model";
     default: return "work_" + std::to_string(static_cast<int>(kind));
   }
 }
@@ -42,6 +43,11 @@ double other_code_cycles(const Dm6437Params& p, const fw_tracker_tuning& tuning,
     case HAL_WORK_RESEED:  // items = particles drawn
       return p.other_step_cycles +
              items * (p.other_reseed_cycles_per_particle + p.other_reseed_float_ops_per_particle * p.rts_float_op_cycles);
+    case HAL_WORK_LEARN_MODEL:  // items = bins the window holds, size = window pixels (its centroid)
+      return p.other_step_cycles + 256.0 * p.other_learn_cycles_per_bin +
+             items * (p.learn_divisions_per_used_bin * p.rts_divd_cycles +
+                      p.learn_double_ops_per_used_bin * p.rts_double_op_cycles) +
+             size * p.other_centroid_cycles_per_pixel;
     case HAL_WORK_LOCALIZE:  // items = landmarks used, size = projections with Jacobian (iterations, CRLB)
       return p.other_step_cycles + (items * p.localize_double_ops_per_landmark +
                                     size * p.localize_double_ops_per_evaluation) * p.rts_double_op_cycles;

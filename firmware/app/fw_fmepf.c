@@ -39,11 +39,13 @@ typedef char fw_fmepf_bins_are_the_trackers[(256 >> BIN_SHIFT) == TUNING_BINS_PE
 #pragma DATA_SECTION(fw_score_map, ".l2data")
 #pragma DATA_SECTION(fw_kernel_scratch, ".l2data")
 #pragma DATA_SECTION(fw_hist, ".l2data")
+#pragma DATA_SECTION(fw_learn_hist, ".l2data")
 #pragma DATA_SECTION(fw_particle_scratch, ".l2data")
 #endif
 static int16_t fw_score_map[FW_SCORE_MAP_POSITIONS] FW_ALIGNED(8);
 static uint16_t fw_kernel_scratch[6 * FW_HIST_BINS] FW_ALIGNED(8);
 static uint16_t fw_hist[FW_HIST_BINS] FW_ALIGNED(8);
+static uint16_t fw_learn_hist[FW_HIST_BINS] FW_ALIGNED(8); /* re-learning: the grown rectangle's counts */
 static struct {
   int32_t q16[4][FW_MAX_PARTICLES];
   uint32_t w_q31[FW_MAX_PARTICLES];
@@ -52,7 +54,9 @@ static struct {
   uint16_t parent[FW_MAX_PARTICLES];
   float tmp[FW_MAX_PARTICLES];
   int x0[FW_MAX_PARTICLES], y0[FW_MAX_PARTICLES];
-  float hist[FW_HIST_BINS], ring[FW_HIST_BINS], model[FW_HIST_BINS];
+  float model[FW_HIST_BINS];   /* re-learning: the probabilities of the bins the window holds */
+  int16_t model_q15[FW_HIST_BINS];
+  uint16_t used_bin[FW_HIST_BINS];
 } fw_particle_scratch;
 #define S fw_particle_scratch
 
@@ -212,48 +216,57 @@ static void reseed(fw_fmepf *t, float cx, float cy, float vx, float vy) {
   hal_work_done(HAL_WORK_RESEED, (uint32_t)t->n, 0);
 }
 
-static void add_pixel(float *hist, const hal_frame *f, int x, int y) {
-  const uint8_t *pair = f->uyvy + (long)y * f->pitch_bytes + 2L * (x & ~1);
-  hist[(pair[0] >> BIN_SHIFT) * (256 >> BIN_SHIFT) + (pair[2] >> BIN_SHIFT)] += 1.0f;
-}
-
 static int imax(int a, int b) { return a > b ? a : b; }
 static int imin(int a, int b) { return a < b ? a : b; }
 
+/* The rectangle re-learning counts (the window grown by its surround margin, <= 31 px a side)
+ * fits hist_uv_uyvy's pixel limit, so neither count below can fail. */
+typedef char fw_fmepf_learn_rectangle_fits_the_histogram[(FW_FMEPF_MAX_WINDOW + 2 * (FW_FMEPF_MAX_WINDOW / 2)) *
+                                                                  (FW_FMEPF_MAX_WINDOW + 2 * (FW_FMEPF_MAX_WINDOW / 2)) <=
+                                                              HIST_UV_MAX_PIXELS
+                                                          ? 1
+                                                          : -1];
+
 /* The model q (normalised UV counts of the window) and the foreground bin weights: a bin counts in
  * proportion to how much more of the window than of its surround ring it holds (uv_histogram.cpp,
- * foreground_bin_weights, with its surround penalty 3). */
+ * foreground_bin_weights, with its surround penalty 3). The counts come from hist_uv_uyvy (the
+ * ring's are the grown rectangle's minus the window's, the ring being that rectangle without the
+ * window); the double arithmetic runs only for the bins the window holds (~10 of 256: a bin it
+ * does not hold has p = 0, so weight 0 and model 0 by the reference's formula), and
+ * fmepf_model_q15, which works bin by bin, takes those bins alone: the same bits as all 256 bins
+ * through the float loop, without ~4000 RTS float additions and ~250 RTS square roots. */
 static void learn_model(fw_fmepf *t, const hal_frame *f, double cx, double cy) {
   const int margin = imax(16, imax(t->win_w, t->win_h) / 2);
-  double tt = 0.0, ts = 0.0, sum;
-  int x0, y0, x, y, b, ox0, oy0, ox1, oy1;
+  double tt, ts;
+  int x0, y0, b, k, used = 0, ox0, oy0, ox1, oy1;
   float mx, my;
   window_top_left(t, f, cx, cy, &x0, &y0);
-  memset(S.hist, 0, sizeof S.hist);
-  memset(S.ring, 0, sizeof S.ring);
-  for (y = y0; y < y0 + t->win_h; ++y)
-    for (x = x0; x < x0 + t->win_w; ++x) add_pixel(S.hist, f, x, y);
   ox0 = imax(0, x0 - margin);
   oy0 = imax(0, y0 - margin);
   ox1 = imin(f->width, x0 + t->win_w + margin);
   oy1 = imin(f->height, y0 + t->win_h + margin);
-  for (y = oy0; y < oy1; ++y)
-    for (x = ox0; x < ox1; ++x)
-      if (x < x0 || x >= x0 + t->win_w || y < y0 || y >= y0 + t->win_h) add_pixel(S.ring, f, x, y);
+  (void)hist_uv_uyvy(f->uyvy, (int)f->pitch_bytes, x0, y0, t->win_w, t->win_h, BIN_SHIFT, fw_hist, fw_kernel_scratch);
+  (void)hist_uv_uyvy(f->uyvy, (int)f->pitch_bytes, ox0, oy0, ox1 - ox0, oy1 - oy0, BIN_SHIFT, fw_learn_hist,
+                     fw_kernel_scratch);
+  tt = (double)(t->win_w * t->win_h); /* every pixel of the window is counted once */
+  ts = (double)((ox1 - ox0) * (oy1 - oy0)) - tt;
   for (b = 0; b < FW_HIST_BINS; ++b) {
-    tt += S.hist[b];
-    ts += S.ring[b];
+    t->fg_q15[b] = 0;
+    t->model_q15[b] = 0;
+    if (fw_hist[b] != 0) S.used_bin[used++] = (uint16_t)b;
   }
-  for (b = 0; b < FW_HIST_BINS; ++b) {
-    const double p = S.hist[b] / tt, s = ts > 0.0 ? S.ring[b] / ts : 0.0;
-    const double wb = p > 0.0 ? 1.0 - 3.0 * s / p : 0.0;
+  for (k = 0; k < used; ++k) {
+    const int bin = S.used_bin[k];
+    const double p = fw_hist[bin] / tt, s = ts > 0.0 ? (double)(fw_learn_hist[bin] - fw_hist[bin]) / ts : 0.0;
+    const double wb = 1.0 - 3.0 * s / p; /* p > 0 */
     const float weight = (float)(wb > 0.0 ? wb : 0.0);
-    t->fg_q15[b] = (uint16_t)to_fixed(weight, Q15_BITS, 0, Q15_ONE); /* once per model, not per centroid */
+    t->fg_q15[bin] = (uint16_t)to_fixed(weight, Q15_BITS, 0, Q15_ONE); /* once per model, not per centroid */
+    S.model[k] = (float)p;
   }
-  sum = tt;
-  for (b = 0; b < FW_HIST_BINS; ++b) S.model[b] = sum > 0.0 ? (float)(S.hist[b] / sum) : S.hist[b];
-  fmepf_model_q15(S.model, FW_HIST_BINS, t->model_q15);
+  fmepf_model_q15(S.model, used, S.model_q15);
+  for (k = 0; k < used; ++k) t->model_q15[S.used_bin[k]] = S.model_q15[k];
   t->fg_total_init = weighted_centroid(t, f, x0, y0, t->win_w, t->win_h, &mx, &my);
+  hal_work_done(HAL_WORK_LEARN_MODEL, (uint32_t)used, (uint32_t)(t->win_w * t->win_h));
 }
 
 int fw_fmepf_init(fw_fmepf *t, const hal_frame *frame, double cx, double cy, double w, double h, int particles,

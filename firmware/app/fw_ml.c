@@ -7,12 +7,15 @@
 
 #define FW_PI 3.14159265358979323846
 #define MAX_ITERATIONS 100     /* ml_estimator.cpp */
-/* Converged when a proposed step is below 1e-6 (m and rad: it is not tried), or an accepted step
- * below 1e-5 (the next would be ~1e-10, the iteration being quadratic there). The reference goes
- * on to 1e-12 / 1e-10, which costs the firmware rejected steps at the rounding level (the cost
- * of a candidate a rounding away from the optimum compares at random), each a projection of every
- * landmark in the RTS; either stops a thousand times below the pose frame's 1 mm and 0.01 deg. */
-#define STEP_TOLERANCE 1e-6
+/* Converged when a proposed step is below 1e-5 (m and rad: it is not tried), or an accepted step
+ * below 1e-5 (the next would be ~1e-10, the iteration being quadratic there). Near the optimum a
+ * (nearly undamped) Gauss-Newton step is the distance to it, so the pose left is within ~1e-5 m
+ * and rad of the optimum: 100 times below the pose frame's 1 mm, 17 times below its 0.01 deg.
+ * The reference goes on to 1e-12 / 1e-10, which costs the firmware one more linearization of
+ * every landmark (a projection, its Jacobian, sqrt and atan2 in the RTS) in most frames, and
+ * rejected steps at the rounding level (a candidate a rounding away from the optimum compares at
+ * random). Compared squared: no square root per step. */
+#define STEP_TOLERANCE 1e-5
 #define SMALL_ACCEPTED_STEP 1e-5
 /* Below this heading step (rad) a candidate's rotation is the current one's turned by the step,
  * with sin and cos of the step from their series (sin to d^7, cos to d^8: remainders below
@@ -364,14 +367,14 @@ static int ml_fix(const fw_camera *c, const measured *m, int n, double sigma, fw
   for (iteration = 0; iteration < MAX_ITERATIONS && !converged; ++iteration) {
     int accepted = 0;
     while (!accepted && lambda < 1e12) {
-      double damped[3][3], delta[3], norm;
+      double damped[3][3], delta[3], norm_sq;
       rotated_pose candidate;
       int a, b;
       for (a = 0; a < 3; ++a)
         for (b = 0; b < 3; ++b) damped[a][b] = current.normal[a][b] * (a == b ? 1.0 + lambda : 1.0);
       if (!solve3(damped, current.gradient, delta)) break;
-      norm = sqrt(delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2]);
-      if (norm < STEP_TOLERANCE) {
+      norm_sq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+      if (norm_sq < STEP_TOLERANCE * STEP_TOLERANCE) {
         converged = 1;
         break;
       }
@@ -388,7 +391,7 @@ static int ml_fix(const fw_camera *c, const measured *m, int n, double sigma, fw
         current = next;
         lambda = lambda * 0.1 > 1e-9 ? lambda * 0.1 : 1e-9;
         accepted = 1;
-        if (norm < SMALL_ACCEPTED_STEP) converged = 1;
+        if (norm_sq < SMALL_ACCEPTED_STEP * SMALL_ACCEPTED_STEP) converged = 1;
       } else {
         lambda *= 10.0;
       }

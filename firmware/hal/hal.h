@@ -90,6 +90,7 @@ typedef enum hal_work {
   HAL_WORK_POSE_OUTPUT,     /* items = bytes sent */
   HAL_WORK_CENTROID,        /* FMEPF 4c-4d: items = centroid windows, size = pixels per window */
   HAL_WORK_RESEED,          /* FMEPF Step 1 / 4d's reseed: items = particles drawn */
+  HAL_WORK_LEARN_MODEL,     /* FMEPF Step 1 / re-learning: items = bins the window holds, size = window pixels */
   HAL_WORK_KINDS
 } hal_work;
 
