@@ -84,12 +84,17 @@ class IssFirmware::Bus final : public c64x::Memory {
   }
   void fetch(uint32_t fetch_packet) override { timing_->fetch(fetch_packet, kind_of(fetch_packet)); }
   uint64_t register_accesses() const { return registers_; }
+  // Nothing to copy is no access (as FlatMemory): an ELF segment with no file bytes (all .bss) is
+  // loaded with data == nullptr, and memcpy from a null pointer is undefined even for 0 bytes (UBSan,
+  // FirmwareOnIss under the asan preset).
   void load_bytes(uint32_t address, const uint8_t* data, size_t count) override {
+    if (count == 0) return;
     uint8_t* p = locate(address, count);
     if (p == nullptr) throw c64x::MemoryFault("iss: the ELF loads " + hex(address) + " outside L2, L1D SRAM and DDR2");
     std::memcpy(p, data, count);
   }
   void read_bytes(uint32_t address, uint8_t* data, size_t count) override {
+    if (count == 0) return;
     const uint8_t* p = locate(address, count);
     if (p == nullptr) throw c64x::MemoryFault("iss: " + hex(address) + " is not memory");
     std::memcpy(data, p, count);
