@@ -97,7 +97,7 @@ for (a, la), (b, lb) in zip(spans, spans[1:]):
 if mem['DDR2_CODE'] != (0x80000000, 0x01000000): fail('DDR2_CODE must be the MAR128 window (16 MB at 0x80000000)')
 # Which output section goes where.
 place = dict(re.findall(r'(\.\w+)\s*:[^>]*>\s*(\w+)', text))
-for sec in ('.l2buf', '.l2data', '.bss', '.far', '.stack', '.text', '.frames'):
+for sec in ('.l2buf', '.l2data', '.bss', '.far', '.stack', '.text', '.frames', '.pages'):
     if sec not in place: fail(f'{sec} is not placed')
 # Static buffers: every object symbol of the app/ objects (host build = same definitions; the TI
 # pragmas put the L2 ones in .l2buf/.l2data, the rest in .bss/.far - all in L2RAM).
@@ -112,6 +112,12 @@ for line in out.splitlines():
             continue
         l2 += int(f[1]); rows.append((int(f[1]), f[3]))
 if place.get('.ddr2data') != 'DDR2_CODE': fail('.ddr2data (fw_ddr2_* buffers) is not placed in DDR2_CODE')
+# The tracker states' page store (hal.h hal_page_store, fw_track_pages.h): EDMA only, so uncached DDR2.
+if place.get('.pages') != 'DDR2_FRAMES': fail('.pages (the tracker page store) is not placed in uncached DDR2_FRAMES')
+limits = open('firmware/app/fw_limits.h').read()
+m = re.search(r'#define FW_PAGE_STORE_BYTES \((\d+)L << (\d+)\)', limits)
+if not m: fail('fw_limits.h: FW_PAGE_STORE_BYTES is not (N << S)')
+store = int(m[1]) << int(m[2])
 stack = int(re.search(r'-stack\s+(0x[0-9A-Fa-f]+)', text).group(1), 16)
 frames = 3 * 720 * 576 * 2
 rows.sort(reverse=True)
@@ -119,10 +125,10 @@ print('[firmware] largest static buffers: ' + ', '.join(f'{n} {s}' for s, n in r
 print(f'[firmware] L2RAM: {l2} of {mem["L2RAM"][1]} bytes used by static data ({100 * l2 / mem["L2RAM"][1]:.0f} %)')
 print(f'[firmware] DDR2_CODE: {ddr2} bytes of fw_ddr2_* buffers (.ddr2data)')
 if ddr2 > mem['DDR2_CODE'][1] // 2: fail('the .ddr2data buffers take more than half of DDR2_CODE')
-print(f'[firmware] L1DSRAM: stack {stack} of {mem["L1DSRAM"][1]} bytes; DDR2_FRAMES: 3 frames = {frames} of {mem["DDR2_FRAMES"][1]} bytes')
+print(f'[firmware] L1DSRAM: stack {stack} of {mem["L1DSRAM"][1]} bytes; DDR2_FRAMES: 3 frames = {frames} + page store {store} of {mem["DDR2_FRAMES"][1]} bytes')
 if l2 > mem['L2RAM'][1]: fail('static data does not fit L2')
 if stack > mem['L1DSRAM'][1]: fail('stack does not fit L1D SRAM')
-if frames > mem['DDR2_FRAMES'][1]: fail('frame buffers do not fit')
+if frames + store > mem['DDR2_FRAMES'][1]: fail('frame buffers and the page store do not fit')
 PY
 say "linker command file: ranges = docs/dm6437_facts.md, no overlap, buffers fit"
 

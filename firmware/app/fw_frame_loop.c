@@ -6,6 +6,7 @@
 #include "firmware/app/fw_platform.h"
 #include "firmware/app/fw_round.h"
 #include "firmware/app/fw_feature_shift.h"
+#include "firmware/app/fw_track_pages.h"
 #include "firmware/hal/hal.h"
 #include "tuning/omninav_tuning.h"
 #include "tuning/window_size_rule.h"
@@ -13,12 +14,15 @@
 #include <math.h>
 #include <string.h>
 
-#define FW_NO_SLOT 0xFF
+#define FW_NO_SLOT 0xFFFF
 #define FW_NO_PAIR 0xFF
+
+typedef char fw_tracker_slots_fit_uint16[FW_MAX_TRACKS < FW_NO_SLOT ? 1 : -1];
+typedef char fw_map_indices_fit_an_observation[FW_MAP_MAX_LANDMARKS <= 256 ? 1 : -1]; /* fw_observation.landmark */
 
 /* What the frame loop knows of one map landmark (multi_landmark_tracker.cpp, Slot). */
 typedef struct fw_landmark_state {
-  uint8_t slot;     /* its tracker in fw_trackers, or FW_NO_SLOT */
+  uint16_t slot;    /* its tracker (fw_track_pages.h: resident in L2, or paged from DDR2), or FW_NO_SLOT */
   uint8_t status;   /* enum fw_track_status */
   uint8_t seen;     /* centre holds a real last position */
   uint8_t started;  /* recognition started the track in this frame */
@@ -31,17 +35,21 @@ typedef struct fw_landmark_state {
   int noise_started;
 } fw_landmark_state;
 
-/* The L2 buffer the FMEPF's ROI is copied into by EDMA (fw_fmepf.h). */
+/* The L2 buffers the EDMA fills, in one object (the firmware-in-the-loop model maps the L2 data
+ * around the first one the EDMA reaches): the FMEPF's ROI (fw_fmepf.h) and the two working copies
+ * of the paged trackers' states, which live in DDR2 (fw_track_pages.h). */
+typedef struct fw_l2_buffers {
+  uint8_t roi[FW_SEARCH_BYTES];
+  fw_fmepf tracker[2];
+} fw_l2_buffers;
 #ifdef __TI_COMPILER_VERSION__
-#pragma DATA_SECTION(fw_roi_buffer, ".l2buf")
-#pragma DATA_ALIGN(fw_roi_buffer, FW_L2_BUFFER_ALIGN)
-#pragma DATA_SECTION(fw_trackers, ".l2data")
+#pragma DATA_SECTION(fw_l2, ".l2buf")
+#pragma DATA_ALIGN(fw_l2, FW_L2_BUFFER_ALIGN)
 #pragma DATA_SECTION(fw_states, ".l2data")
 #endif
-static uint8_t fw_roi_buffer[FW_SEARCH_BYTES] FW_ALIGNED(FW_L2_BUFFER_ALIGN);
-static fw_fmepf fw_trackers[FW_MAX_TRACKS];
+static fw_l2_buffers fw_l2 FW_ALIGNED(FW_L2_BUFFER_ALIGN);
 static uint8_t fw_tracker_used[FW_MAX_TRACKS];
-static fw_landmark_state fw_states[FW_MAX_LANDMARKS];
+static fw_landmark_state fw_states[FW_MAP_MAX_LANDMARKS];
 
 static fw_site fw_config;
 static int fw_ready;
@@ -57,10 +65,11 @@ static int fw_handed_over;
 int fw_init(const fw_site *site) {
   int problem = fw_site_check(site);
   unsigned i;
-  memset(fw_trackers, 0, sizeof fw_trackers);
+  memset(&fw_l2, 0, sizeof fw_l2);
+  fw_pages_init(&fw_l2.tracker[0], &fw_l2.tracker[1]);
   memset(fw_tracker_used, 0, sizeof fw_tracker_used);
   memset(fw_states, 0, sizeof fw_states);
-  for (i = 0; i < FW_MAX_LANDMARKS; ++i) {
+  for (i = 0; i < FW_MAP_MAX_LANDMARKS; ++i) {
     fw_states[i].slot = FW_NO_SLOT;
     fw_states[i].status = FW_TRACK_NOT_FOUND;
   }
@@ -143,8 +152,8 @@ static void drop_track(unsigned l) {
 
 typedef struct fw_prediction {
   int any;                                /* a recent fix predicts the pixels */
-  int listed[FW_MAX_LANDMARKS];           /* the landmark projects into the image */
-  double u[FW_MAX_LANDMARKS], v[FW_MAX_LANDMARKS];
+  int listed[FW_MAP_MAX_LANDMARKS];       /* the landmark projects into the image */
+  double u[FW_MAP_MAX_LANDMARKS], v[FW_MAP_MAX_LANDMARKS];
 } fw_prediction;
 
 static fw_prediction fw_predicted; /* static: off the 8 KB stack */
@@ -181,36 +190,53 @@ static int holds_its_colour(unsigned l, const hal_frame *frame, double u, double
   return members_in_window(l, frame, u, v) >= TUNING_TRACK_MIN_MEMBER_SHARE * fw_states[l].members_at_fit;
 }
 
-/* The FMEPF (re)started on the landmark's window (fw_states[l].window_px) at (u, v): Step 1. */
-static int init_tracker(unsigned l, unsigned k, const hal_frame *frame, double u, double v) {
+/* The FMEPF (re)started on the landmark's window (fw_states[l].window_px) at (u, v): Step 1, in a
+ * working copy t of its state. */
+static int init_tracker(unsigned l, fw_fmepf *t, const hal_frame *frame, double u, double v) {
   const double side = tracker_side(fw_states[l].window_px);
-  return fw_fmepf_init(&fw_trackers[k], frame, u, v, side, side, fw_config.tuning.particles, TUNING_MIN_SCORE,
+  return fw_fmepf_init(t, frame, u, v, side, side, fw_config.tuning.particles, TUNING_MIN_SCORE,
                        (uint64_t)fw_config.tuning.seed + l);
 }
 
 /* auto_window: the window refitted once the blob's extent asks for a side more than
  * TUNING_WINDOW_REFIT_PERCENT away from the current one (multi_landmark_tracker.cpp, refit_window). */
-static void refit_window(unsigned l, const hal_frame *frame) {
+static void refit_window(unsigned l, fw_fmepf *t, const hal_frame *frame) {
   fw_landmark_state *s = &fw_states[l];
   const int side = s->window_px;
   const int fitted = fw_class_fitted_side(frame, colour_of(l), side, s->u, s->v);
   const int change = fitted > side ? fitted - side : side - fitted;
   if (change * 100 <= TUNING_WINDOW_REFIT_PERCENT * side) return;
   s->window_px = fitted;
-  (void)init_tracker(l, s->slot, frame, s->u, s->v); /* fits: the side is within the frame's */
-  s->noise_state = fw_trackers[s->slot].noise_state;
+  fw_pages_hold(); /* the copy's write-back has read it before it changes */
+  (void)init_tracker(l, t, frame, s->u, s->v); /* fits: the side is within the frame's */
+  fw_pages_put(s->slot);
+  s->noise_state = t->noise_state;
   s->members_at_fit = members_in_window(l, frame, s->u, s->v);
 }
 
+/* The next landmark from l on with a track, or the landmark count. */
+static unsigned next_tracked(unsigned l) {
+  while (l < fw_config.landmark_count && !has_track(l)) ++l;
+  return l;
+}
+
+/* The tracker slot of the next landmark from l on whose tracker is paged, or FW_PAGES_NONE. */
+static int next_paged(unsigned l) {
+  for (; l < fw_config.landmark_count; ++l)
+    if (has_track(l) && fw_states[l].slot >= FW_RESIDENT_TRACKS) return (int)fw_states[l].slot;
+  return FW_PAGES_NONE;
+}
+
+/* Every track updated in map order, a paged tracker's state paged in and back out around its update
+ * (fw_track_pages.h). */
 static void update_tracks(const hal_frame *frame) {
   unsigned l;
-  for (l = 0; l < fw_config.landmark_count; ++l) {
+  fw_pages_begin(next_paged(0));
+  for (l = next_tracked(0); l < fw_config.landmark_count; l = next_tracked(l + 1)) {
     fw_landmark_state *s = &fw_states[l];
-    fw_fmepf *t;
+    fw_fmepf *t = fw_pages_take(s->slot, s->slot >= FW_RESIDENT_TRACKS ? next_paged(l + 1) : FW_PAGES_NONE);
     fw_fmepf_result r;
-    if (!has_track(l)) continue;
-    t = &fw_trackers[s->slot];
-    r = fw_fmepf_update(t, frame, fw_roi_buffer, FW_SEARCH_BYTES);
+    r = fw_fmepf_update(t, frame, fw_l2.roi, FW_SEARCH_BYTES);
     s->noise_state = t->noise_state;
     s->score = r.score;
     if (!fw_ml_usable_pixel(&fw_config.camera, r.cx, r.cy)) {
@@ -222,15 +248,17 @@ static void update_tracks(const hal_frame *frame) {
       drop_track(l); /* covered or lost: back to recognition (sec. 5.3, 6.3) */
       s->status = FW_TRACK_OCCLUDED;
     } else {
+      fw_pages_put(s->slot); /* back to DDR2 while the colour tests run; a dropped one is not read again */
       s->status = FW_TRACK_TRACKING;
       s->u = r.cx;
       s->v = r.cy;
       /* auto_window: the centre is the class members' mean-shifted centroid (the recognizer's measure) */
       if (auto_window()) fw_class_centroid(frame, colour_of(l), s->window_px, &s->u, &s->v);
       s->frames_missing = 0;
-      if (auto_window()) refit_window(l, frame);
+      if (auto_window()) refit_window(l, t, frame);
     }
   }
+  fw_pages_finish();
 }
 
 /* Two trackers of one colour on one blob: the one the map supports (nearest its prediction, else
@@ -279,17 +307,20 @@ static int window_side(const fw_blob *b) {
 
 static int start_track(unsigned l, const hal_frame *frame, const fw_found *d) {
   fw_landmark_state *s = &fw_states[l];
+  fw_fmepf *t;
   unsigned k;
   for (k = 0; k < FW_MAX_TRACKS && fw_tracker_used[k]; ++k) {
   }
   if (k == FW_MAX_TRACKS) return 0; /* every tracker busy: FW_MAX_TRACKS landmarks at once */
-  fw_trackers[k].noise_state = s->noise_state;
-  fw_trackers[k].has_kernels = s->noise_started;
+  t = fw_pages_scratch(k); /* built in L2, then stored in tracker k's page (if it has one) */
+  t->noise_state = s->noise_state;
+  t->has_kernels = s->noise_started;
   s->window_px = d->side;
-  if (!init_tracker(l, k, frame, d->u, d->v)) return 0;
+  if (!init_tracker(l, t, frame, d->u, d->v)) return 0;
+  fw_pages_store(k);
   s->members_at_fit = members_in_window(l, frame, d->u, d->v);
-  s->noise_state = fw_trackers[k].noise_state;
-  s->noise_started = fw_trackers[k].has_kernels;
+  s->noise_state = t->noise_state;
+  s->noise_started = t->has_kernels;
   fw_tracker_used[k] = 1;
   s->slot = (uint8_t)k;
   s->seen = 1;
@@ -303,7 +334,7 @@ static int start_track(unsigned l, const hal_frame *frame, const fw_found *d) {
 }
 
 static void recognize_colour(const hal_frame *frame, unsigned colour) {
-  unsigned l, k, n, waiting = 0, all_predicted = 1, first = FW_MAX_LANDMARKS;
+  unsigned l, k, n, waiting = 0, all_predicted = 1, first = FW_MAP_MAX_LANDMARKS;
   fw_rect area;
   double cu = fw_config.camera.cx, cv = fw_config.camera.cy;
   area.x = area.y = area.w = area.h = 0;
@@ -311,7 +342,7 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
     if (fw_config.landmarks[l].color != colour || has_track(l)) continue;
     if (fw_states[l].status == FW_TRACK_OUTSIDE && fw_predicted.any) continue;
     ++waiting;
-    if (first == FW_MAX_LANDMARKS) first = l;
+    if (first == FW_MAP_MAX_LANDMARKS) first = l;
     if (!predicted(l)) all_predicted = 0;
   }
   if (waiting == 0) return;
@@ -346,7 +377,7 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
   /* auto_window: from TUNING_WINDOW_START_PX, doubled while a blob overflows it (window_size_rule.h) */
   n = (unsigned)fw_feature_shift_detect(frame, &fw_config.colors[colour],
                                         auto_window() ? TUNING_WINDOW_START_PX : fw_config.tuning.roi_px,
-                                        auto_window() ? TUNING_WINDOW_MAX_PX : 0, cu, cv, area, fw_roi_buffer,
+                                        auto_window() ? TUNING_WINDOW_MAX_PX : 0, cu, cv, area, fw_l2.roi,
                                         FW_SEARCH_BYTES, fw_blobs);
   for (k = 0; k < n; ++k) {
     fw_found_list[k].u = fw_blobs[k].u;
@@ -366,7 +397,7 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
   /* 1. map-aided identity: nearest (prediction, detection) pairs first, within the gate */
   for (;;) {
     double best = HUGE_VAL;
-    unsigned best_l = FW_MAX_LANDMARKS, best_k = 0;
+    unsigned best_l = FW_MAP_MAX_LANDMARKS, best_k = 0;
     for (l = 0; l < fw_config.landmark_count; ++l) {
       double gate;
       if (fw_config.landmarks[l].color != colour || has_track(l) || !predicted(l)) continue;
@@ -381,7 +412,7 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
         }
       }
     }
-    if (best_l == FW_MAX_LANDMARKS) break;
+    if (best_l == FW_MAP_MAX_LANDMARKS) break;
     fw_found_list[best_k].used = 1;
     if (!start_track(best_l, frame, &fw_found_list[best_k])) break;
   }
@@ -458,34 +489,52 @@ static void choose_pair(void) {
   fw_last_held = fw_pair;
 }
 
+/* A tracked landmark near enough its prediction (or without one) to go into the fix. */
+static int within_prediction_gate(unsigned l) {
+  if (!predicted(l)) return 1;
+  return distance(fw_predicted.u[l], fw_predicted.v[l], fw_states[l].u, fw_states[l].v) <= TUNING_PREDICTION_GATE_PX;
+}
+
+/* The fix's observations: every tracked landmark its prediction does not reject (every tracked one
+ * when it rejects all but one: then the prediction is stale). With more than FW_MAX_LANDMARKS of
+ * them (fw_ml.c's arrays; each costs the ML ~0.1 M cycles), that many spread evenly over them in
+ * map order: the i-th of m taken is number floor(i n / m) of the n. Up to FW_MAX_LANDMARKS tracked
+ * (every configuration of the paper) that is all of them, in map order, as before. */
 static void localize(const hal_frame *frame) {
-  static fw_observation all[FW_MAX_LANDMARKS], gated[FW_MAX_LANDMARKS]; /* off the stack */
-  unsigned l, n_all = 0, n_gated = 0;
+  static fw_observation gated[FW_MAX_LANDMARKS]; /* off the stack */
+  static uint8_t in_gate[FW_MAP_MAX_LANDMARKS];
+  unsigned l, n_all = 0, n_gated = 0, n, m, seen = 0, taken = 0;
+  int gate;
   for (l = 0; l < fw_config.landmark_count; ++l) {
+    in_gate[l] = 0;
     if (fw_states[l].status != FW_TRACK_TRACKING) continue;
-    all[n_all].landmark = (uint8_t)l;
-    all[n_all].u = fw_states[l].u - fw_config.camera.chroma_delay_px; /* the geometric image */
-    all[n_all].v = fw_states[l].v;
-    if (!predicted(l) ||
-        distance(fw_predicted.u[l], fw_predicted.v[l], fw_states[l].u, fw_states[l].v) <= TUNING_PREDICTION_GATE_PX)
-      gated[n_gated++] = all[n_all];
     ++n_all;
+    in_gate[l] = (uint8_t)within_prediction_gate(l);
+    n_gated += in_gate[l];
   }
   memset(&fw_pose, 0, sizeof fw_pose);
   fw_pose.frame_index = frame->index;
   fw_pose.time_ms = frame->time_ms;
-  if (n_gated < 2) { /* the prediction rejects all but one: it is the prediction that is stale */
-    memcpy(gated, all, sizeof(fw_observation) * n_all);
-    n_gated = n_all;
-  }
-  if (n_gated < 2) { /* "lost" when a landmark's track failed (covered), else "too few" in view */
+  gate = n_gated >= 2;
+  n = gate ? n_gated : n_all;
+  if (n < 2) { /* "lost" when a landmark's track failed (covered), else "too few" in view */
     int failed = 0;
     for (l = 0; l < fw_config.landmark_count; ++l)
       failed |= fw_states[l].status == FW_TRACK_OCCLUDED || fw_states[l].status == FW_TRACK_LOST;
-    fw_pose.landmarks = (uint8_t)n_gated;
+    fw_pose.landmarks = (uint8_t)n;
     fw_pose.status = (uint8_t)(failed ? POSE_STATUS_TRACKING_LOST : POSE_STATUS_TOO_FEW_LANDMARKS);
     return;
   }
+  m = n < FW_MAX_LANDMARKS ? n : FW_MAX_LANDMARKS;
+  for (l = 0; l < fw_config.landmark_count && taken < m; ++l) {
+    if (fw_states[l].status != FW_TRACK_TRACKING || (gate && !in_gate[l])) continue;
+    if (seen++ != (unsigned)(((unsigned long)taken * n) / m)) continue;
+    gated[taken].landmark = (uint8_t)l;
+    gated[taken].u = fw_states[l].u - fw_config.camera.chroma_delay_px; /* the geometric image */
+    gated[taken].v = fw_states[l].v;
+    ++taken;
+  }
+  n_gated = taken;
   if (fw_ml_localize(&fw_config, gated, (int)n_gated, TUNING_PIXEL_SIGMA, &fw_pose, 0)) {
     fw_ml_pose fix;
     fix.x = fw_pose.x_m;
@@ -511,7 +560,7 @@ int fw_process_frame(void) {
   uint8_t bytes[POSE_FRAME_BYTES];
   unsigned l;
   if (!fw_ready || !hal_video_wait_frame(&frame)) return 0;
-  for (l = 0; l < FW_MAX_LANDMARKS; ++l) fw_states[l].started = 0;
+  for (l = 0; l < FW_MAP_MAX_LANDMARKS; ++l) fw_states[l].started = 0;
   if (frame.width < FW_SEARCH_W || frame.height < FW_SEARCH_H || frame.width > FW_FRAME_MAX_W ||
       frame.height > FW_FRAME_MAX_H) {
     /* A frame the buffers cannot hold: say so on the wire rather than read past it. */

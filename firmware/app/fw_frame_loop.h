@@ -14,7 +14,8 @@
  *      detection goes to the landmark whose predicted pixel is nearest (within the identity gate),
  *      or without a prediction to the landmark seen nearest it; up to FW_MAX_TRACKS at once
  *   5. the pair in use (travel order, Fig. 16) and the pose: ML over every tracked landmark that
- *      its prediction does not reject (fw_ml.h)
+ *      its prediction does not reject (fw_ml.h), at most FW_MAX_LANDMARKS of them spread evenly over
+ *      those (the localizer's cost grows with each; the paper's configurations track fewer)
  * With tuning.auto_window (the default, the reference's --window auto): recognition starts with a
  * TUNING_WINDOW_START_PX window and doubles it while a blob overflows it (fw_feature_shift.h); a
  * track starts with the side tuning/window_size_rule.h fits to the blob's extent and is refitted
@@ -26,7 +27,10 @@
  * centres out of it.
  *   6. encode the pose frame (pose_frame.h) and send it on the UART (HAL)
  * All state is static (no allocation); fw_init resets it. Not re-entrant: one firmware per
- * process, as on the chip. */
+ * process, as on the chip. Up to FW_MAP_MAX_LANDMARKS landmarks and FW_MAX_TRACKS trackers: the
+ * per-landmark state is in L2, and so are the first FW_RESIDENT_TRACKS trackers' states (~3.7 KB
+ * each); the others' are in DDR2, each paged into an L2 working copy by EDMA for its update
+ * (fw_track_pages.h). */
 #ifndef OMNINAV_FIRMWARE_FW_FRAME_LOOP_H
 #define OMNINAV_FIRMWARE_FW_FRAME_LOOP_H
 

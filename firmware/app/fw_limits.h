@@ -15,11 +15,20 @@
 #define FW_FRAME_MAX_BYTES (FW_FRAME_MAX_W * FW_FRAME_MAX_H * 2)
 
 /* The map and the tracker. */
-#define FW_MAX_LANDMARKS 16 /* landmarks in the site map */
-#define FW_MAX_PAIRS 16     /* landmark pairs in travel order (paper Fig. 16) */
-#define FW_MAX_COLORS 8     /* colour classes (paper Table 1 has 6) */
-#define FW_MAX_TRACKS 8     /* landmarks tracked at once (every usable one, the ML fix uses them all; ~4.2 KB of L2 each) */
-#define FW_MAX_PARTICLES 128 /* per track; the paper uses 100 */
+#define FW_MAP_MAX_LANDMARKS 256 /* landmarks in the site map (indices fit fw_observation's uint8_t) */
+#define FW_MAX_TRACKS 256        /* landmarks tracked at once: one tracker each, ~3.7 KB of state; the
+                                    first 4 stay in L2, the others live in DDR2 and are paged into L2
+                                    by EDMA for their updates (fw_track_pages.h) */
+#define FW_MAX_LANDMARKS 16      /* landmarks one ML fix uses (fw_ml.c sizes its arrays by it): with more
+                                    tracked the frame loop picks this many, spread over them */
+#define FW_MAX_PAIRS 16          /* landmark pairs in travel order (paper Fig. 16) */
+#define FW_MAX_COLORS 32         /* colour classes (paper Table 1 has 6; the 256-landmark sweep scene 23) */
+#define FW_MAX_PARTICLES 128     /* per track; the paper uses 100 */
+
+/* The DDR2 the tracker states are paged from (hal.h, hal_page_store): uncached DDR2 beside the
+ * capture frames, read and written by the EDMA only, so no cache operation is ever needed. 1 MB
+ * holds FW_MAX_TRACKS states (fw_frame_loop.c checks it at compile time). */
+#define FW_PAGE_STORE_BYTES (1L << 20)
 
 /* The tracked region is square, tuning.roi_px a side (paper sec. 6.3: 30 at 720 x 576; smaller
  * for smaller landmarks), even, within these bounds. */

@@ -65,7 +65,7 @@ int fw_site_check(const fw_site *s) {
       !(c->aspect > 0.0) || !(c->lens_height_m >= 0.0) || !(c->max_off_axis_deg > 0.0) ||
       !(c->max_off_axis_deg < 90.0) || !(c->chroma_delay_px > -16.0 && c->chroma_delay_px < 16.0))
     return FW_SITE_BAD_CAMERA;
-  if (s->landmark_count > FW_MAX_LANDMARKS || s->color_count > FW_MAX_COLORS ||
+  if (s->landmark_count > FW_MAP_MAX_LANDMARKS || s->color_count > FW_MAX_COLORS ||
       s->pair_count > FW_MAX_PAIRS || s->tuning.particles > FW_MAX_PARTICLES)
     return FW_SITE_TOO_MANY;
   for (i = 0; i < s->color_count; ++i)

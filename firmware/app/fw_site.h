@@ -56,8 +56,8 @@ typedef struct fw_site {
   fw_camera camera;
   uint8_t color_count;
   fw_color_box colors[FW_MAX_COLORS];
-  uint8_t landmark_count;
-  fw_landmark landmarks[FW_MAX_LANDMARKS];
+  uint16_t landmark_count; /* up to FW_MAP_MAX_LANDMARKS (256: not a uint8_t) */
+  fw_landmark landmarks[FW_MAP_MAX_LANDMARKS];
   uint8_t pair_count;
   uint8_t pairs[FW_MAX_PAIRS][2]; /* indices into landmarks; the two differ in colour */
   fw_tracker_tuning tuning;

@@ -3,12 +3,12 @@
  * the same memory ranges (docs/dm6437_facts.md; scripts/firmware.sh checks both files against it),
  * the same placement - code and constant tables in cacheable DDR2, every static buffer in L2 SRAM,
  * the 8 KB stack in L1D SRAM, the recognizer's fw_ddr2_* buffers in DDR2_CODE and the capture frames
- * in uncached DDR2_FRAMES.
+ * and the tracker states' page store in uncached DDR2_FRAMES.
  *
  * Where GCC differs from cl6x:
  *   - no DATA_SECTION pragmas: the sources name sections for cl6x only. Built with -fdata-sections,
  *     every object gets a section of its own (.far.NAME, .bss.NAME, ...), so the rules below place
- *     the fw_ddr2_* buffers and dm6437_frames by name; everything else that cl6x puts in .l2data /
+ *     the fw_ddr2_* buffers, dm6437_frames and dm6437_page_store by name; everything else that cl6x puts in .l2data /
  *     .l2buf is in L2RAM here too (.far / .fardata / .bss).
  *   - near data: GCC's C6000 EABI addresses small objects (.neardata, .rodata, .bss) from B14 (the
  *     data page pointer) with 15-bit scaled offsets - 32 KB reach for bytes (R_C6000_SBR_U15_B).
@@ -44,6 +44,8 @@ SECTIONS
 
   /* The capture frame buffers the CCDC writes (hal/dm6437/hal_dm6437.c), on L2 cache lines. */
   .frames (NOLOAD) : ALIGN(128) { *(.far.dm6437_frames .bss.dm6437_frames) } > DDR2_FRAMES
+  /* The tracker states' page store (hal.h hal_page_store), after the frames: EDMA only. */
+  .pages (NOLOAD) : ALIGN(128) { *(.far.dm6437_page_store .bss.dm6437_page_store) } > DDR2_FRAMES
 
   /* ---- L2RAM: near data at the data page pointer, then the far data ---- */
   .neardata : ALIGN(8) { PROVIDE_HIDDEN(__c6xabi_DSBT_BASE = .); *(.neardata .neardata.*) } > L2RAM

@@ -62,6 +62,13 @@ void hal_edma_copy_2d(unsigned channel, const hal_edma_transfer *transfer);
 /* Blocks until the channel's last transfer has completed. */
 void hal_edma_wait(unsigned channel);
 
+/* The page store: FW_PAGE_STORE_BYTES (fw_limits.h) of DDR2, 8-byte aligned, that only the EDMA
+ * reads and writes (the firmware pages its tracker states between it and L2 SRAM: fw_track_pages.h).
+ * On the chip it is uncached DDR2 beside the capture frames (section .pages, MAR129..135 = 0), so
+ * no cache operation is needed for it; the model build puts it in its DDR2 memory, the host build
+ * in a static buffer. Never null. */
+void *hal_page_store(void);
+
 /* ---- UART0 (the pose stream) --------------------------------------------------------------- */
 
 void hal_uart_write(const uint8_t *bytes, size_t count);

@@ -17,6 +17,7 @@ set(OMNINAV_DM6437_SOURCES
   firmware/app/fw_ml.c
   firmware/app/fw_round.c
   firmware/app/fw_site.c
+  firmware/app/fw_track_pages.c
   firmware/app/pose_frame.c
   firmware/hal/dm6437/hal_dm6437.c
   firmware/hal/dm6437/main.c

@@ -50,4 +50,8 @@ SECTIONS
 
   /* The three capture frame buffers the CCDC writes (hal/dm6437/hal_dm6437.c). */
   .frames:  ALIGN(128) {} > DDR2_FRAMES, type = NOINIT
+
+  /* The tracker states' page store (hal/dm6437/hal_dm6437.c, 1 MB): read and written by the EDMA
+   * only (fw_track_pages.h), so uncached DDR2 needs no cache operation for it. */
+  .pages:   ALIGN(128) {} > DDR2_FRAMES, type = NOINIT
 }

@@ -83,17 +83,17 @@ fw_site firmware_site(const CameraModel& camera, const LandmarkMap& map, const F
   site.camera.fov_deg = p.fov_deg;
   site.camera.chroma_delay_px = p.chroma_delay_px;
 
-  if (map.colors.size() > FW_MAX_COLORS || map.landmarks.size() > FW_MAX_LANDMARKS ||
+  if (map.colors.size() > FW_MAX_COLORS || map.landmarks.size() > FW_MAP_MAX_LANDMARKS ||
       map.pairs.size() > FW_MAX_PAIRS)
     throw UserError("map: more colours, landmarks or pairs than the firmware holds (" +
-                    std::to_string(FW_MAX_COLORS) + ", " + std::to_string(FW_MAX_LANDMARKS) + ", " +
+                    std::to_string(FW_MAX_COLORS) + ", " + std::to_string(FW_MAP_MAX_LANDMARKS) + ", " +
                     std::to_string(FW_MAX_PAIRS) + ")");
   site.color_count = static_cast<uint8_t>(map.colors.size());
   for (size_t i = 0; i < map.colors.size(); ++i) {
     const ColorBox& b = map.colors[i];
     site.colors[i] = {level(b.u_lo), level(b.u_hi), level(b.v_lo), level(b.v_hi)};
   }
-  site.landmark_count = static_cast<uint8_t>(map.landmarks.size());
+  site.landmark_count = static_cast<uint16_t>(map.landmarks.size());
   for (size_t i = 0; i < map.landmarks.size(); ++i) {
     const Landmark& l = map.landmarks[i];
     int color = -1;

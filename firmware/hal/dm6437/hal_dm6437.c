@@ -206,6 +206,20 @@ static void init_uart(void) {
 static uint8_t dm6437_frames[FRAME_BUFFERS][FW_FRAME_MAX_BYTES];
 #endif
 
+/* The page store (hal.h): uncached DDR2 after the frames (section .pages, dm6437.cmd), touched by
+ * the EDMA only. The model build takes it from its DDR2 memory right after the three frames. */
+#ifdef OMNINAV_HAL_DM6437_MODEL
+void *hal_page_store(void) {
+  const uint32_t frames = FRAME_BUFFERS * (uint32_t)FW_FRAME_MAX_BYTES;
+  return dm6437_bus_frame_buffers(1, frames + (uint32_t)FW_PAGE_STORE_BYTES) + frames;
+}
+#else
+#pragma DATA_SECTION(dm6437_page_store, ".pages")
+#pragma DATA_ALIGN(dm6437_page_store, 128)
+static uint8_t dm6437_page_store[FW_PAGE_STORE_BYTES];
+void *hal_page_store(void) { return dm6437_page_store; }
+#endif
+
 /* SDR_ADDR is a shadowed register: with CCDCFG.VDLC = 0 the CCDC latches it at each VSYNC, i.e.
  * at the start of every field. Both fields of a frame must land in the same buffer, so the next
  * buffer is programmed during the second field (after its VSYNC has latched the current one) and

@@ -5,7 +5,7 @@
 #include "firmware/app/fw_frame_loop.h"
 #include "firmware/hal/dm6437/hal_dm6437.h"
 
-/* The site table lives in L2 beside the rest of the state (fw_site holds ~0.5 KB). */
+/* The site table lives in L2 beside the rest of the state (fw_site holds ~8.5 KB: 256 landmarks). */
 #pragma DATA_SECTION(site, ".l2data")
 static fw_site site;
 

@@ -57,6 +57,10 @@ void hal_edma_copy_2d(unsigned channel, const hal_edma_transfer *transfer) {
 
 void hal_edma_wait(unsigned channel) { (void)channel; }
 
+/* The page store in "DDR2" (hal.h); 8-byte aligned as the chip's section. */
+static double host_page_store[FW_PAGE_STORE_BYTES / sizeof(double)];
+void *hal_page_store(void) { return host_page_store; }
+
 void hal_uart_write(const uint8_t *bytes, size_t count) {
   host_counters.uart_bytes += count;
   if (host_uart.write) host_uart.write(host_uart.context, bytes, count);
