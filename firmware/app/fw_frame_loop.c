@@ -181,6 +181,16 @@ static double distance(double u0, double v0, double u1, double v1) {
   return sqrt((u0 - u1) * (u0 - u1) + (v0 - v1) * (v0 - v1));
 }
 
+/* distance(...) < limit, the sqrt (an RTS call, ~1300 cycles with its arithmetic) only when neither
+ * axis alone reaches the limit (one pixel of margin for rounding): with hundreds of tracks most
+ * pairs are far apart, and the pairwise tests below would otherwise cost ~10^4 square roots a frame. */
+static int surely_beyond(double u0, double v0, double u1, double v1, double limit) {
+  return fabs(u0 - u1) >= limit + 1.0 || fabs(v0 - v1) >= limit + 1.0;
+}
+static int nearer_than(double u0, double v0, double u1, double v1, double limit) {
+  return !surely_beyond(u0, v0, u1, v1, limit) && distance(u0, v0, u1, v1) < limit;
+}
+
 /* ---- tracking (multi_landmark_tracker.cpp, update_tracks) -------------------------------------- */
 
 /* auto_window: a window that has lost most of the class members it held when it was fitted follows
@@ -275,7 +285,7 @@ static void resolve_identity_conflicts(void) {
       unsigned loser;
       if (a == b || !has_track(a) || !has_track(b) || fw_config.landmarks[a].color != fw_config.landmarks[b].color)
         continue;
-      if (distance(fw_states[a].u, fw_states[a].v, fw_states[b].u, fw_states[b].v) >= (span(a) > span(b) ? span(a) : span(b)))
+      if (!nearer_than(fw_states[a].u, fw_states[a].v, fw_states[b].u, fw_states[b].v, span(a) > span(b) ? span(a) : span(b)))
         continue;
       loser = misfit(a) > misfit(b) ? a : b;
       drop_track(loser);
@@ -391,7 +401,7 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
     int drop = !fw_ml_usable_pixel(&fw_config.camera, fw_found_list[k].u, fw_found_list[k].v);
     for (l = 0; l < fw_config.landmark_count && !drop; ++l)
       drop = fw_config.landmarks[l].color == colour && has_track(l) &&
-             distance(fw_states[l].u, fw_states[l].v, fw_found_list[k].u, fw_found_list[k].v) < span(l);
+             nearer_than(fw_states[l].u, fw_states[l].v, fw_found_list[k].u, fw_found_list[k].v, span(l));
     fw_found_list[k].used = drop;
   }
   /* 1. map-aided identity: nearest (prediction, detection) pairs first, within the gate */
@@ -404,8 +414,12 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
       if (fw_states[l].status == FW_TRACK_OUTSIDE) continue;
       gate = identity_gate(l);
       for (k = 0; k < n; ++k) {
-        const double d = distance(fw_found_list[k].u, fw_found_list[k].v, fw_predicted.u[l], fw_predicted.v[l]);
-        if (!fw_found_list[k].used && d <= gate && d < best) {
+        double d;
+        if (fw_found_list[k].used ||
+            surely_beyond(fw_found_list[k].u, fw_found_list[k].v, fw_predicted.u[l], fw_predicted.v[l], gate))
+          continue; /* beyond the gate: no sqrt */
+        d = distance(fw_found_list[k].u, fw_found_list[k].v, fw_predicted.u[l], fw_predicted.v[l]);
+        if (d <= gate && d < best) {
           best = d;
           best_l = l;
           best_k = k;
@@ -492,6 +506,8 @@ static void choose_pair(void) {
 /* A tracked landmark near enough its prediction (or without one) to go into the fix. */
 static int within_prediction_gate(unsigned l) {
   if (!predicted(l)) return 1;
+  if (surely_beyond(fw_predicted.u[l], fw_predicted.v[l], fw_states[l].u, fw_states[l].v, TUNING_PREDICTION_GATE_PX))
+    return 0;
   return distance(fw_predicted.u[l], fw_predicted.v[l], fw_states[l].u, fw_states[l].v) <= TUNING_PREDICTION_GATE_PX;
 }
 
