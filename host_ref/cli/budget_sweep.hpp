@@ -1,13 +1,16 @@
 // `omninav budget --sweep`: what the FIRMWARE costs per track. For each track count N it renders a
-// scene with N landmarks in view (a ring around the zenith, the vehicle turning slowly in place
-// under it: budget_sweep_scene.cpp), runs the firmware in the DM6437 model on it at each particle
-// count (the same firmware-in-the-loop run as `budget --input`), takes the steady frames (every
-// one of the N tracks updated, no recognition, no tracker reseeding), and fits each point's median work cycles (kernels,
-// other code and stalls: budget_sweep.cpp, work_cycles) to
+// scene with N landmarks in view (six rings around the zenith, each landmark ~14 px, the vehicle
+// turning slowly in place under them: budget_sweep_scene.hpp), runs the firmware in the DM6437 model
+// on it at each particle count (the same firmware-in-the-loop run as `budget --input`), takes the
+// steady frames (every one of the N tracks updated, no recognition, no tracker reseeding), and fits
+// each point's median work cycles (kernels, other code and stalls: budget_sweep.cpp, work_cycles) to
 //   cycles = fixed + N x (per_track + particles x per_track_particle)
-// (per_track_particle only when more than one particle count was run). From the fit: how many
-// tracks x 100 particles hold 25 frames/s, and what 256 would need (an ESTIMATE, named as such);
-// from the firmware's C64x+ ELF: one track's L2 state and how many tracks fit in L2.
+// (per_track_particle only when more than one particle count was run), with each point's residual.
+// Each point also says whether its tracks held: frames after the first that tracked all N with
+// fewer updated, frames dropped, and the firmware's poses against the rendered truth (a landmark
+// mistaken for its twin would throw the fix off). The 256 x 100 point is MEASURED when the sweep ran
+// it (every frame after acquisition within 40 ms?), else the fit's ESTIMATE, named as such; from the
+// firmware's C64x+ ELF: the L2 it uses, one tracker's state, the DDR2 page store.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -22,7 +25,7 @@ namespace omninav::cli {
 struct SweepRequest {
   std::vector<unsigned> tracks;     // each 2..FW_MAX_TRACKS
   std::vector<unsigned> particles;  // each FW's 4..FW_MAX_PARTICLES
-  unsigned frames = 10;             // frames budgeted per point (the first ones recognize)
+  unsigned frames = 10;             // frames budgeted per point (the first ones recognize; 256 tracks: ~25)
   uint32_t seed = 1;
   double ddr2_mhz = 162.0;
 };

@@ -5,12 +5,31 @@
 
 namespace omninav::cli {
 
-// paper_path's room, camera and sensor noise; N discs (the paper's 0.25 m, 2.56 m high, 1.69 m above
-// the lens) evenly on a ring of 1 m radius around the vehicle (~31 deg off the axis, ~100 px from
-// the image centre, >= 75 px apart at N = 8), the six colours of Table 1 in turn (for N > 6 a colour
-// comes back >= 51 deg, ~85 px, from its twin: beyond the 60 px identity gate), pairs between
-// neighbours; the vehicle turns in place at 10 deg/s, so every track moves (~0.7 px a frame) and
-// all N stay in view.
+// The off-axis angles of its rings and the apparent side every landmark is sized to.
+inline constexpr double kSweepRingOmegaDeg[] = {14.0, 24.0, 34.0, 44.0, 54.0, 64.0};
+inline constexpr double kSweepLandmarkPx = 14.0;
+// Frames in which only the first two landmarks show (the rest under black covers).
+inline constexpr int kSweepRevealFrames = 2;
+
+// paper_path's camera, sensor noise and heights (landmarks 2.56 m high, 1.69 m above the lens), the
+// vehicle turning in place at 10 deg/s (every track moves, ~0.3-1.5 px a frame, all N stay in view).
+// The N landmarks sit on six rings around the zenith, 14 to 64 deg off axis (45 to 205 px from the
+// image centre at k = 3.2 px/deg, inside the 70 deg usable area), shared among the rings in
+// proportion to their circumference and evenly spaced on each (256: ~18 px apart on every ring,
+// rings 32 px apart). Each is a rectangle sized so that it images ~kSweepLandmarkPx a side: across
+// the ring from its azimuth span, along the radius from the equidistant projection's radial scale
+// (k / cos^2 omega per metre of the landmark at height h: a disc would image ever flatter off axis).
+// Colours: 23 classes, one per UV histogram bin away from grey (budget_sweep_scene.cpp, palette),
+// each landmark taking the one whose nearest landmark of that colour is farthest in the image (greedy
+// in map order).
+// Identity: without a fix the firmware cannot tell same-coloured landmarks apart, so for the first
+// kSweepRevealFrames frames only landmarks 1 and 2 (opposite on the outer ring, two colours, the
+// first pair) show; the first fix from them predicts the others, which recognition then starts
+// map-aided. Pairs: (1, 2), then neighbours of different colour in map order, up to the firmware's
+// FW_MAX_PAIRS.
 render::Scenario track_ring_scenario(unsigned tracks, unsigned frames);
+
+// The smallest image distance between two landmarks of one colour in the scene's first frame, px.
+double sweep_scene_min_twin_distance_px(const render::Scenario& scene);
 
 }  // namespace omninav::cli

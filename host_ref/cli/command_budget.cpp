@@ -10,10 +10,11 @@
 // (firmware/gcc, built by this build's tic6x-elf toolchain) on the instruction-set simulator in
 // the same model instead of its host build (systemc_model/iss_firmware.hpp).
 //
-// omninav budget --sweep [--tracks 2,4,8] [--sweep-particles 100] [--frames K] [--seed S] [--ddr2-mhz F]
+// omninav budget --sweep [--tracks 2,8,16] [--sweep-particles 100] [--frames K] [--seed S] [--ddr2-mhz F]
 //                --out DIR [--force]
 // What the firmware costs per track: the same firmware-in-the-loop run on rendered scenes with N
-// landmarks in view, steady frames fitted per track (budget_sweep.hpp). Writes DIR/budget.json.
+// landmarks in view (up to FW_MAX_TRACKS = 256), steady frames fitted per track, the 256 x 100
+// point measured when run (budget_sweep.hpp). Writes DIR/budget.json.
 #include "c64x_iss/built_elves.hpp"
 #include "firmware/app/fw_limits.h"
 #include "host_ref/cli/budget_sweep.hpp"
@@ -54,7 +55,7 @@ namespace fs = std::filesystem;
 struct BudgetOptions {
   unsigned particles = 100, frames = 10, seed = 1;
   double ddr2_mhz = 162.0;
-  std::vector<unsigned> tracks = {2, 4, 8}, sweep_particles = {100};  // --sweep
+  std::vector<unsigned> tracks = {2, 8, 16}, sweep_particles = {100};  // --sweep
   bool sweep = false, force = false, verbose = false;
   std::string out;
   // Firmware in the loop.
@@ -255,7 +256,8 @@ void add_budget(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--frames", o->frames,
-                 "frames (default: 10; with --input: every frame, or at most this many; with --sweep: per point)")
+                 "frames (default: 10; with --input: every frame, or at most this many; with --sweep: per point, at "
+                 "least 6 - 256 tracks take ~15 to acquire)")
       ->check(CLI::Range(2u, 100000u));
   app.add_option("--camera", o->camera, "camera YAML (default: the rendered folder's camera.yaml)");
   app.add_option("--map", o->map, "landmark map YAML (default: the rendered folder's map.yaml)");

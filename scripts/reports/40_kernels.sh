@@ -10,7 +10,7 @@
 #     and the ratio to the peer), vector_check (both forms on every vector + random cases) on the
 #     host and on the ISS (TSCL cycles beside the model), `omninav budget --input` (the firmware in
 #     the loop on rendered paper_path in the paper configuration: steady p99) and `omninav budget
-#     --sweep` (the firmware's cost per track fitted; 256 landmarks x 100 particles from the fit)
+#     --sweep` (the firmware's cost per track at 2..256 tracks; 256 landmarks x 100 particles measured)
 set -euo pipefail
 : "${OMNINAV:=build/bin/omninav}"
 : "${OMNINAV_BUILD:=build}"
@@ -27,7 +27,7 @@ mkdir -p reports "$OUT"
   --benchmark_out_format=json > /dev/null
 "$OMNINAV" render --scenario paper_path --out "$OUT/paper_path" --frames 100 --force > /dev/null
 "$OMNINAV" budget --input "$OUT/paper_path" --window 30 --particles 100 --out "$OUT/budget_paper" --force > /dev/null 2>&1
-"$OMNINAV" budget --sweep --tracks 2,4,8 --sweep-particles 100 --frames 15 --out "$OUT/budget_sweep" --force > /dev/null 2>&1
+"$OMNINAV" budget --sweep --tracks 2,8,16,32,64,128,256 --sweep-particles 100 --frames 50 --out "$OUT/budget_sweep" --force > /dev/null 2>&1
 "$OMNINAV" render --scenario fast_motion --out "$OUT/fast_motion" --force > /dev/null
 for engine in float fixed; do
   "$OMNINAV" run --input "$OUT/fast_motion" --out "$OUT/run_$engine" --engine "$engine" --force --no-progress > /dev/null
@@ -89,7 +89,10 @@ md = ["# C64x+ fixed-point kernels", "",
       f"| calibration: every TI figure within 10% | <= 10% | worst {worst_cal:.1f}% | {verdict(worst_cal <= 10.0)} |",
       f"| host pipeline (bench_pipeline, FMEPF 2 landmarks x 100 particles, one core) | >= 20 000 frames/s | median {fps:.0f} frames/s of 5 repetitions (range {fmepf_fps[0]:.0f} - {fmepf_fps[-1]:.0f}; {1e6 / fps:.1f} us CPU per frame); its PF peer in the same run {pf_fps[len(pf_fps) // 2]:.0f}, FMEPF / PF = {peer_ratio:.2f} | {verdict(fmepf_fps[0] >= 20000)} |",
       f"| paper configuration steady latency (firmware in the loop: `omninav budget --input` rendered paper_path, 100 frames, --window 30, p99 over tracking frames) | <= 0.5 ms | {budget['paper']['steady_latency_ms']['p99']:.3f} ms (p50 {budget['paper']['steady_latency_ms']['p50']:.3f}, max {budget['paper']['steady_latency_ms']['max']:.3f}) | {verdict(budget['paper']['steady_latency_ms']['p99'] <= 0.5)} |",
-      f"| 256 landmarks x 100 particles at 25 frames/s (`omninav budget --sweep`: the firmware's steady frames at 2, 4, 8 tracks fitted) | holds | {sweep_256['ms']:.1f} ms a frame (ESTIMATE from the fit: the firmware holds at most {budget['sweep']['l2'].get('tracks_built', 'n/a')} tracks; {sweep_256['note']}); tracks at 25 fps x 100 particles by the fit: {budget['sweep']['tracks_at_25fps_100_particles']} | {verdict(bool(sweep_256['holds_25fps']))} |",
+      f"| 256 landmarks x 100 particles at 25 frames/s (`omninav budget --sweep --tracks {','.join(map(str, budget['sweep']['config']['tracks']))}`: the firmware in the loop) | holds | "
+      + (f"MEASURED on the 256-landmark scene: {sweep_256['tracks_acquired']} tracks acquired; every frame after acquisition p50 / p99 / max {sweep_256['ms']['p50']:.1f} / {sweep_256['ms']['p99']:.1f} / {sweep_256['ms']['max']:.1f} ms, less recognition (landmarks still waiting) {sweep_256['tracking_ms']['p50']:.1f} / {sweep_256['tracking_ms']['p99']:.1f} / {sweep_256['tracking_ms']['max']:.1f} ms, {sweep_256['frames_dropped_after']} dropped after acquisition, {sweep_256['frames_with_fewer_tracks_after']} frames with fewer tracks"
+         if not sweep_256['estimate'] else f"{sweep_256['ms']:.1f} ms a frame (ESTIMATE from the fit; {sweep_256['note']})")
+      + f"; fit max residual {budget['sweep']['fit']['max_residual_pct']:.1f}%, tracks at 25 fps x 100 particles by the fit: {budget['sweep']['tracks_at_25fps_100_particles']} | {verdict(bool(sweep_256['holds_25fps']))} |",
       f"| target vector runner: both forms, every committed vector | all pass | {sum(l.startswith('PASS') for l in vc_cases)} of {len(vc_cases)} pass | {verdict(all(l.startswith('PASS') for l in vc_cases) and len(vc_cases) > 0)} |",
       f"| ... and >= 5000 seeded random cases per kernel | 0 mismatches | " + "; ".join(re.sub(r'^(PASS|FAIL) random ', '', l) for l in vc_random) + f" | {verdict(all(l.startswith('PASS') for l in vc_random) and len(vc_random) == 8)} |",
       "| tracking results unchanged or better on every rendered scenario | unchanged or better | float reference: its sparse score map was restructured bit-identically (the vectors' float arrays regenerate byte for byte); since then two changes alter its outputs on purpose: the ML localizer's convergence (94c3199: poses within 1e-6 deg of before on paper_path) and the reseed draws as quantized normals (f3a9473); rendered fast_motion on the float reference "

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The sweep and kernel part of reports/frame_budget.md (appended after firmware_budget_report.py's
 part) from `omninav budget --sweep` and `omninav cycles` JSON: what the firmware costs per track on
-rendered scenes with N landmarks in view, the fit, how many tracks hold 25 frames/s, the L2 limit
-and the 256-track estimate; the kernel cycle model and its calibration. Every number comes from the
+rendered scenes with N landmarks in view, the fit, how many tracks hold 25 frames/s, the memory
+(L2, the DDR2 page store) and the 256-track point (measured when the sweep ran it); the kernel cycle model and its calibration. Every number comes from the
 JSON."""
 import argparse
 import json
@@ -23,7 +23,8 @@ def sweep_plot(sweep, png):
     fit = sweep["fit"]
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for particles in sorted({p["particles"] for p in sweep["points"]}):
-        row = sorted((p for p in sweep["points"] if p["particles"] == particles), key=lambda p: p["tracks"])
+        row = sorted((p for p in sweep["points"] if p["particles"] == particles and p["steady_frames"]),
+                     key=lambda p: p["tracks"])
         xs = [p["tracks"] for p in row]
         ax.plot(xs, [p["steady_cycles_p50"] / 1e3 for p in row], "o", label=f"{particles} particles (median steady frame's work)")
         slope = fit["per_track_cycles"] + particles * (fit["per_track_particle_cycles"] or 0.0)
@@ -40,7 +41,7 @@ def sweep_plot(sweep, png):
 
 
 def sweep_section(sweep):
-    c, fit, l2, big = sweep["config"], sweep["fit"], sweep["l2"], sweep["tracks_256_100_particles"]
+    c, fit, mem, big = sweep["config"], sweep["fit"], sweep["memory"], sweep["tracks_256_100_particles"]
     mhz = c["cpu_mhz"]
     at_25 = sweep["tracks_at_25fps_100_particles"]
     lines = ["# Sweep: what the firmware costs per track", "",
@@ -50,16 +51,20 @@ def sweep_section(sweep):
              f"{c['steady_frame']}; its work is its kernels, other code and stalls in cycles (the time from the VD to "
              "the frame's start is latency, not work: after a dropped frame the firmware can start frames late). The synthetic frame loop that used to answer this "
              "(`systemc_model/tracker_frame_loop.cpp`) is gone: it disagreed with the firmware (0.21 vs 0.89 ms).", "",
-             "| tracks | particles | steady frames | steady frame work p50 (k cycles) | VD to frame end p50 / max (ms) | steady latency p50 (ms) | reseeding frames, their work p50 (k cycles) | frames dropped (all frames) | worst frame |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| tracks | particles | steady frames | steady frame work p50 (k cycles) | VD to frame end p50 / max (ms) | steady latency p50 (ms) | reseeding frames, their work p50 (k cycles) | frames dropped (all frames) | tracks acquired from frame, frames with fewer after | poses vs truth after (max cm / deg) | worst frame |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for p in sweep["points"]:
         w = p["worst_frame"]
         sp, sl = p["steady_processing_ms"], p["steady_latency_ms"]
+        steady = (f"{p['steady_cycles_p50'] / 1e3:.0f} | {sp['p50']:.3f} / {sp['max']:.3f} | {sl['p50']:.3f}"
+                  if p['steady_frames'] else "- | - | -")
         lines.append(f"| {p['tracks']} | {p['particles']} | {p['steady_frames']} of {p['frames']} | "
-                     f"{p['steady_cycles_p50'] / 1e3:.0f} | {sp['p50']:.3f} / {sp['max']:.3f} | "
-                     f"{sl['p50']:.3f} | {p['reseed_frames']}" +
+                     f"{steady} | {p['reseed_frames']}" +
                      (f", {p['reseed_cycles_p50'] / 1e3:.0f}" if p['reseed_cycles_p50'] is not None else "") +
-                     f" | {p['frames_dropped']} | {w['frame']} ({w['work']}, {w['latency_ms']:.1f} ms) |")
+                     f" | {p['frames_dropped']} | {p['tracks_acquired']} from {p['first_frame_acquired']}, {p['frames_with_fewer_tracks_after']} | "
+                     + (f"{p['poses']['max_position_error_cm']:.1f} / {p['poses']['max_heading_error_deg']:.2f}"
+                        if p['poses']['max_position_error_cm'] is not None else "none") +
+                     f" | {w['frame']} ({w['work']}, {w['latency_ms']:.1f} ms) |")
     ppc = fit["per_track_particle_cycles"]
     dropping = [f"{p['tracks']} x {p['particles']}" for p in sweep["points"] if p["frames_dropped"]]
     reseeding = [f"{p['reseed_cycles_p50'] / 1e3:.0f} k cycles ({p['tracks']} x {p['particles']})"
@@ -68,28 +73,39 @@ def sweep_section(sweep):
               f"Fit ({fit['model']}, least squares over the {fit['samples']} points' median steady frames' work, worst point "
               f"{fit['max_residual_pct']:.1f}% off): fixed **{fit['fixed_cycles']}** cycles, per track "
               f"**{fit['per_track_cycles']}**" + (f" + **{ppc:.0f}** per particle" if ppc is not None else "") +
+              " (residuals: " + ", ".join(f"{r['tracks']:.0f} x {r['particles']:.0f} {r['residual_pct']:+.1f}%" for r in fit["residuals"]) + ")" +
               f"; at 100 particles **{fit['per_track_cycles_at_100_particles']}** cycles "
               f"({fit['per_track_cycles_at_100_particles'] / mhz / 1e3:.3f} ms) per track.", "",
               f"- **Tracks x 100 particles that hold 25 frames/s** (a steady frame within "
               f"{sweep['frame_cycles_at_25fps']} cycles, 40 ms at {mhz:.0f} MHz): **{at_25}**, from the fit "
-              "(extrapolated beyond the firmware's FW_MAX_TRACKS = 8 that were run). Neither recognition nor reseeding "
+              f"(points run: {', '.join(map(str, c['tracks']))} tracks). Neither recognition nor reseeding "
               "frames are in it (table above): the first frame recognizes every landmark over the whole frame" +
               (" and drops the frame after it at " + ", ".join(dropping) if dropping else ", and no point dropped a frame") +
               ("; a frame in which trackers reseed costs " + ", ".join(reseeding) if reseeding else "; no tracker reseeded") +
               "."]
-    if "tracker_bytes_per_track" in l2:
-        lines.append(f"- **L2 limit**: one tracker's state is {l2['tracker_bytes_per_track']} B (fw_trackers in the "
-                     f"firmware's C64x+ ELF / {l2['tracks_built']}); the image uses {l2['l2_used_bytes']} of "
-                     f"{l2['l2_bytes']} B of L2 with {l2['tracks_built']} built, so about **{l2['tracks_fit_estimate']}** "
-                     f"tracks fit in L2 ({l2['note']}).")
+    if "tracker_bytes_per_track" in mem:
+        lines.append(f"- **Memory** (the firmware's C64x+ ELF): one tracker's state is {mem['tracker_bytes_per_track']} B; "
+                     f"{mem['tracks_built']} built, {mem['resident_tracks_in_l2']} of them resident in L2, the others' "
+                     f"states in the DDR2 page store ({mem['ddr2_page_store_used_bytes']} of {mem['ddr2_page_store_bytes']} B) "
+                     f"with {mem['tracker_copies_in_l2']} working copies in L2; the image uses {mem['l2_used_bytes']} of {mem['l2_bytes']} B of L2 "
+                     f"({mem['note']}).")
     else:
-        lines.append(f"- L2 limit: not measured ({l2['note']}).")
-    if big:
+        lines.append(f"- Memory: not measured ({mem['note']}).")
+    if big and not big["estimate"]:
+        ms = big["ms"]
+        tms = big["tracking_ms"]
+        lines.append(f"- **256 tracks x 100 particles** (issue 12 asks that they hold 25 frames/s), MEASURED: "
+                     f"{big['tracks_acquired']} of 256 acquired (from frame {big['first_frame_acquired']}); every frame "
+                     f"after acquisition ({big['frames_after_acquisition']} frames) p50 / p99 / max **{ms['p50']:.1f} / "
+                     f"{ms['p99']:.1f} / {ms['max']:.1f} ms** of work, less recognition **{tms['p50']:.1f} / "
+                     f"{tms['p99']:.1f} / {tms['max']:.1f} ms**, {big['frames_dropped_after']} dropped after "
+                     f"acquisition ({big['frames_dropped']} in the whole run), {big['frames_with_fewer_tracks_after']} "
+                     f"frames with fewer tracks: {'holds' if big['holds_25fps'] else 'does NOT hold'} 25 frames/s. "
+                     f"{big['note']}.")
+    elif big:
         lines.append(f"- **256 tracks x 100 particles** (issue 12 asks that they hold 25 frames/s): **{big['cycles']}** "
                      f"cycles, **{big['ms']:.1f} ms** a steady frame: "
-                     f"{'holds' if big['holds_25fps'] else 'does NOT hold'} 25 frames/s. Their state does not fit in "
-                     f"L2: paged between DDR2 and L2 by EDMA it is {big.get('paging_bytes_per_frame', 0) / 1e6:.2f} MB a "
-                     f"frame, {big.get('paging_ms_at_ddr2_peak', 0):.2f} ms of DDR2 at its peak. {big['note']}.")
+                     f"{'holds' if big['holds_25fps'] else 'does NOT hold'} 25 frames/s. {big['note']}.")
     lines.append("")
     return lines
 

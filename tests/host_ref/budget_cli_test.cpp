@@ -1,6 +1,6 @@
 // `omninav budget --input`: the firmware in the DM6437 model over a rendered clip, end to end
 // through the CLI, beside `omninav run --engine firmware` (the firmware's host build) on the same
-// frames and seed; `omninav budget --sweep` at small track counts - and how the command fails.
+// frames and seed; `omninav budget --sweep` at small track counts (2 and 16) - and how the command fails.
 #include "tests/host_ref/cli_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -110,38 +110,56 @@ TEST_F(BudgetCli, RefusesWhatItCannotDoInOneLine) {
   fs::remove_all(scratch_);
 }
 
-// The sweep: the firmware in the loop on ring scenes with 2 and 3 landmarks in view, short.
+// The sweep: the firmware in the loop on ring scenes with 2, 8 and 16 landmarks in view (16: twice
+// what the firmware held before its tracker states were paged from DDR2), short.
 TEST_F(BudgetCli, SweepFitsWhatTheFirmwareCostsPerTrack) {
   const std::string out = scratch_ + "/sweep";
-  const auto r = run_omninav("budget --sweep --tracks 2,3 --frames 8 --out " + out, scratch_);
+  const auto r = run_omninav("budget --sweep --tracks 2,8,16 --frames 8 --out " + out, scratch_);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(test::line_count(r.out), 1) << r.out;
   std::ifstream in(out + "/budget.json");
   const nlohmann::json b = nlohmann::json::parse(in);
-  ASSERT_EQ(b["points"].size(), 2u);
+  ASSERT_EQ(b["points"].size(), 3u);
   for (const auto& p : b["points"]) {
-    // After the first frame's recognition every landmark of the ring is tracked.
-    EXPECT_GE(p["steady_frames"].get<unsigned>(), 5u) << p.dump();
-    EXPECT_EQ(p["frames_dropped"], 0) << p.dump();
+    // Landmarks 1 and 2 from frame 0, the rest once uncovered at frame 2: all tracked by frame 3,
+    // and none lost or dropped after (the first frame's recognition of every colour may drop one).
+    EXPECT_GE(p["steady_frames"].get<unsigned>(), 4u) << p.dump();
+    EXPECT_LE(p["first_frame_all_tracked"].get<int>(), 3) << p.dump();
+    EXPECT_EQ(p["tracks_acquired"], p["tracks"]) << p.dump();
+    EXPECT_EQ(p["frames_with_fewer_tracks_after"], 0) << p.dump();
+    EXPECT_EQ(p["frames_dropped_after"], 0) << p.dump();
     EXPECT_EQ(p["particles"], 100);
+    // Every track stayed on its own landmark: a twin taken for it would throw the fix far off.
+    const auto& poses = p["poses"];
+    EXPECT_GE(poses["poses_compared"].get<unsigned>(), 4u) << poses.dump();
+    EXPECT_EQ(poses["poses_not_ok"], 0) << poses.dump();
+    EXPECT_LT(poses["max_position_error_cm"].get<double>(), 5.0) << poses.dump();
+    EXPECT_LT(poses["max_heading_error_deg"].get<double>(), 1.0) << poses.dump();
   }
-  // Measured (seed 1, 100 particles): 2 tracks 339 k cycles (0.57 ms at 594 MHz), 3 tracks 493 k a
-  // steady frame: a third track costs one tracker's frame more (153 k), and the fit says so.
-  const double two = b["points"][0]["steady_cycles_p50"], three = b["points"][1]["steady_cycles_p50"];
-  EXPECT_GT(three - two, 80e3);
-  EXPECT_LT(three - two, 200e3);
+  // Measured (seed 1, 100 particles, 8 frames): 2 tracks 270 k cycles a steady frame, 8 tracks 917 k,
+  // 16 tracks 1759 k: each of the 14 more costs one tracker's update (12 of them paged) and one more
+  // landmark in the ML fix, ~106 k, and the fit says so.
+  const double two = b["points"][0]["steady_cycles_p50"], sixteen = b["points"][2]["steady_cycles_p50"];
+  const double per_track = (sixteen - two) / 14.0;
+  EXPECT_GT(per_track, 60e3);
+  EXPECT_LT(per_track, 150e3);
   const nlohmann::json& fit = b["fit"];
   EXPECT_TRUE(fit["per_track_particle_cycles"].is_null());  // one particle count
-  EXPECT_GT(fit["per_track_cycles_at_100_particles"].get<double>(), 80e3);
-  EXPECT_LT(fit["per_track_cycles_at_100_particles"].get<double>(), 200e3);
-  // 40 ms at 594 MHz hold well over the firmware's 8 trackers, far fewer than 1000.
+  EXPECT_NEAR(fit["per_track_cycles_at_100_particles"].get<double>(), per_track, 0.1 * per_track);
+  // Measured: the worst of the three points 1.24% off the line (a fit, not a model: over 2..128 tracks
+  // it is off by up to 115% at 2, the ML fix's cost stops growing at 16 landmarks).
+  EXPECT_LT(fit["max_residual_pct"].get<double>(), 3.0);
+  ASSERT_EQ(fit["residuals"].size(), 3u);
   EXPECT_EQ(b["frame_cycles_at_25fps"], 23760000);
-  EXPECT_GT(b["tracks_at_25fps_100_particles"].get<int>(), 8);
-  EXPECT_LT(b["tracks_at_25fps_100_particles"].get<int>(), 1000);
-  EXPECT_TRUE(b["tracks_256_100_particles"]["estimate"].get<bool>());
-  if (b["l2"].contains("tracker_bytes_per_track")) {  // a build with the C64x+ toolchain
-    EXPECT_GE(b["l2"]["tracks_fit_estimate"].get<unsigned>(), 8u);  // the 8 built fit
-    EXPECT_LE(b["l2"]["l2_used_bytes"].get<unsigned>(), 131072u);
+  EXPECT_GT(b["tracks_at_25fps_100_particles"].get<int>(), 16);
+  EXPECT_LT(b["tracks_at_25fps_100_particles"].get<int>(), 2000);
+  EXPECT_TRUE(b["tracks_256_100_particles"]["estimate"].get<bool>());  // 256 not run here
+  EXPECT_TRUE(b["points"][2]["min_twin_distance_px"].is_null());  // 16 landmarks, 23 colours: no twins
+  if (b["memory"].contains("tracker_bytes_per_track")) {  // a build with the C64x+ toolchain
+    EXPECT_EQ(b["memory"]["tracks_built"], 256);
+    EXPECT_LE(b["memory"]["l2_used_bytes"].get<unsigned>(), 131072u);
+    EXPECT_LE(b["memory"]["ddr2_page_store_used_bytes"].get<unsigned>(),
+              b["memory"]["ddr2_page_store_bytes"].get<unsigned>());
   }
   EXPECT_FALSE(fs::exists(out + "/.sweep_scratch"));
   fs::remove_all(scratch_);
@@ -149,9 +167,9 @@ TEST_F(BudgetCli, SweepFitsWhatTheFirmwareCostsPerTrack) {
 
 TEST_F(BudgetCli, SweepRefusesBadCountsInOneLine) {
   for (const std::string& args :
-       {std::string("budget --sweep --tracks 1,2"), std::string("budget --sweep --tracks 2,9"),
+       {std::string("budget --sweep --tracks 1,2"), std::string("budget --sweep --tracks 2,257"),
         std::string("budget --sweep --tracks 4"), std::string("budget --sweep --tracks 2,x"),
-        std::string("budget --sweep --sweep-particles 200"), std::string("budget --sweep --frames 3"),
+        std::string("budget --sweep --sweep-particles 200"), std::string("budget --sweep --frames 5"),
         std::string("budget --sweep --particles 50"), std::string("budget --sweep-particles 50 --input ") + scratch_ + "/clip",
         std::string("budget --sweep --input ") + scratch_ + "/clip"}) {
     const auto r = run_omninav(args + " --out " + scratch_ + "/bad", scratch_);

@@ -153,7 +153,7 @@ TEST(CliContract, HelpShowsDefaultsAndRequiredOptions) {
   const fs::path dir = scratch("cli_contract_help");
   const auto budget = run_omninav("budget --help", dir.string());
   ASSERT_EQ(budget.status, 0);
-  EXPECT_NE(budget.out.find("=[2,4,8]"), std::string::npos) << budget.out;  // --tracks default
+  EXPECT_NE(budget.out.find("=[2,8,16]"), std::string::npos) << budget.out;  // --tracks default
   EXPECT_NE(budget.out.find("128]=100"), std::string::npos) << budget.out;   // --particles default
   EXPECT_NE(budget.out.find("REQUIRED"), std::string::npos) << budget.out;
   // --window defaults to auto (it showed "INT=16" while a budget without --window ran auto), and
