@@ -14,6 +14,8 @@ std::string work_kind_name(hal_work kind) {
     case HAL_WORK_CENTROID: return "centroid";
     case HAL_WORK_RESEED: return "reseed";
     case HAL_WORK_LEARN_MODEL: return "learn_model";
+    case HAL_WORK_PREDICT: return "predict";
+    case HAL_WORK_LOCALIZE_FIX: return "localize_fix";
     default: return "work_" + std::to_string(static_cast<int>(kind));
   }
 }
@@ -48,9 +50,29 @@ double other_code_cycles(const Dm6437Params& p, const fw_tracker_tuning& tuning,
              items * (p.learn_divisions_per_used_bin * p.rts_divd_cycles +
                       p.learn_double_ops_per_used_bin * p.rts_double_op_cycles) +
              size * p.other_centroid_cycles_per_pixel;
-    case HAL_WORK_LOCALIZE:  // items = landmarks used, size = projections with Jacobian (iterations, CRLB)
-      return p.other_step_cycles + (items * p.localize_double_ops_per_landmark +
-                                    size * p.localize_double_ops_per_evaluation) * p.rts_double_op_cycles;
+    // fw_ml.c in float (fw_ml.h): float operations, float divisions, double operations and
+    // divisions per unit; its sqrtf calls are charged as they happen (libm_call_charges.cpp).
+    case HAL_WORK_PREDICT:  // items = landmarks projected
+      return p.other_step_cycles +
+             (p.predict_float_ops_per_call + items * p.predict_float_ops_per_landmark) * p.rts_float_op_cycles +
+             (p.predict_float_divisions_per_call + items * p.predict_float_divisions_per_landmark) * p.rts_divf_cycles +
+             (p.predict_double_ops_per_call +
+              items * (p.predict_double_ops_per_landmark + p.frame_loop_predict_double_ops_per_landmark)) *
+                 p.rts_double_op_cycles;
+    case HAL_WORK_LOCALIZE:  // items = landmarks measured, size = projections with Jacobian
+      return p.other_step_cycles +
+             (items * p.localize_float_ops_per_landmark + size * p.localize_float_ops_per_evaluation) *
+                 p.rts_float_op_cycles +
+             (items * p.localize_float_divisions_per_landmark + size * p.localize_float_divisions_per_evaluation) *
+                 p.rts_divf_cycles +
+             items * (p.localize_double_ops_per_landmark + p.frame_loop_localize_double_ops_per_landmark) *
+                 p.rts_double_op_cycles;
+    case HAL_WORK_LOCALIZE_FIX:  // items = fixes tried, size = landmark pairs tested; the frame's velocity
+      return p.other_step_cycles + items * p.localize_float_ops_per_fix * p.rts_float_op_cycles +
+             items * p.localize_float_divisions_per_fix * p.rts_divf_cycles +
+             (items * p.localize_double_ops_per_fix + size * p.localize_double_ops_per_pair +
+              p.localize_velocity_double_ops) * p.rts_double_op_cycles +
+             (items * p.localize_double_divisions_per_fix + p.localize_velocity_double_divisions) * p.rts_divd_cycles;
     case HAL_WORK_POSE_OUTPUT:
       return p.other_step_cycles + p.pose_encode_cycles + p.frame_loop_double_ops * p.rts_double_op_cycles;
     default:

@@ -173,6 +173,7 @@ static void predict(uint32_t frame_index) {
                     fw_predicted.v, fw_predicted.listed);
   for (l = 0; l < fw_config.landmark_count; ++l)
     fw_predicted.u[l] += fw_config.camera.chroma_delay_px; /* into the colour image the trackers see */
+  hal_work_done(HAL_WORK_PREDICT, fw_config.landmark_count, 0);
 }
 
 static int predicted(unsigned l) { return fw_predicted.any && fw_predicted.listed[l]; }
@@ -505,10 +506,11 @@ static void choose_pair(void) {
 
 /* A tracked landmark near enough its prediction (or without one) to go into the fix. */
 static int within_prediction_gate(unsigned l) {
+  double du, dv;
   if (!predicted(l)) return 1;
-  if (surely_beyond(fw_predicted.u[l], fw_predicted.v[l], fw_states[l].u, fw_states[l].v, TUNING_PREDICTION_GATE_PX))
-    return 0;
-  return distance(fw_predicted.u[l], fw_predicted.v[l], fw_states[l].u, fw_states[l].v) <= TUNING_PREDICTION_GATE_PX;
+  du = fw_predicted.u[l] - fw_states[l].u;
+  dv = fw_predicted.v[l] - fw_states[l].v;
+  return du * du + dv * dv <= TUNING_PREDICTION_GATE_PX * TUNING_PREDICTION_GATE_PX; /* squared: no RTS sqrt */
 }
 
 /* The fix's observations: every tracked landmark its prediction does not reject (every tracked one
@@ -519,6 +521,7 @@ static int within_prediction_gate(unsigned l) {
 static void localize(const hal_frame *frame) {
   static fw_observation gated[FW_MAX_LANDMARKS]; /* off the stack */
   static uint8_t in_gate[FW_MAP_MAX_LANDMARKS];
+  fw_ml_work work;
   unsigned l, n_all = 0, n_gated = 0, n, m, seen = 0, taken = 0;
   int gate;
   for (l = 0; l < fw_config.landmark_count; ++l) {
@@ -555,7 +558,7 @@ static void localize(const hal_frame *frame) {
     fw_ml_pose fix;
     fix.x = fw_pose.x_m;
     fix.y = fw_pose.y_m;
-    fix.theta = fw_pose.theta_deg * 3.14159265358979323846 / 180.0;
+    fix.theta = fw_pose.theta_deg * (3.14159265358979323846 / 180.0);
     if (fw_have_fix && frame->index > fw_last_fix_frame) {
       const double frames = (double)(frame->index - fw_last_fix_frame);
       fw_velocity.x = (fix.x - fw_last_fix.x) / frames;
@@ -568,7 +571,9 @@ static void localize(const hal_frame *frame) {
   }
   fw_pose.frame_index = frame->index;
   fw_pose.time_ms = frame->time_ms;
-  hal_work_done(HAL_WORK_LOCALIZE, n_gated, fw_ml_take_evaluations());
+  fw_ml_take_work(&work);
+  hal_work_done(HAL_WORK_LOCALIZE, work.landmarks, work.evaluations);
+  hal_work_done(HAL_WORK_LOCALIZE_FIX, work.fixes, work.pairs);
 }
 
 int fw_process_frame(void) {

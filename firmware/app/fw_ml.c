@@ -1,39 +1,48 @@
 #include "firmware/app/fw_ml.h"
 
+#include "firmware/app/fw_mathf.h"
+#include "firmware/app/fw_platform.h"
 #include "tuning/omninav_tuning.h"
 
 #include <math.h>
 #include <string.h>
 
 #define FW_PI 3.14159265358979323846
-#define MAX_ITERATIONS 100     /* ml_estimator.cpp */
+#define FW_PI_F 3.14159265f
+#define FW_2PI_F 6.28318531f
+#define MAX_ITERATIONS 100 /* ml_estimator.cpp */
 /* Converged when a proposed step is below 1e-5 (m and rad: it is not tried), or an accepted step
  * below 1e-5 (the next would be ~1e-10, the iteration being quadratic there). Near the optimum a
  * (nearly undamped) Gauss-Newton step is the distance to it, so the pose left is within ~1e-5 m
  * and rad of the optimum: 100 times below the pose frame's 1 mm, 17 times below its 0.01 deg.
  * The reference goes on to 1e-12 / 1e-10, which costs the firmware one more linearization of
- * every landmark (a projection, its Jacobian, sqrt and atan2 in the RTS) in most frames, and
- * rejected steps at the rounding level (a candidate a rounding away from the optimum compares at
- * random). Compared squared: no square root per step. */
-#define STEP_TOLERANCE 1e-5
-#define SMALL_ACCEPTED_STEP 1e-5
+ * every landmark in most frames, and rejected steps at the rounding level. Compared squared. */
+#define STEP_TOLERANCE 1e-5f
+#define SMALL_ACCEPTED_STEP 1e-5f
+/* The float rounding of a residual (pixels), bounded: the projection's off-axis angle is within
+ * 1.9e-7 rad of atan2's (fw_mathf.h), times k (~180 px/rad at the paper's 3.2 px/deg) 3.5e-5 px,
+ * its product with the ray's azimuth and the offset's subtraction a few roundings of ~100 px
+ * (6e-6 px each): under 1e-4 px a coordinate. A candidate's cost is then known to
+ * 2 * 1e-4 * sum |r|, and a step whose cost is within that of the current one's counts as not
+ * increasing it (the reference's test, next <= current, in double). Without this, steps of
+ * 1e-5 to 3e-5 m, whose cost reduction |J d|^2 ~ (110 px/m x 2e-5 m)^2 x 4 ~ 2e-5 px^2 is of the
+ * rounding's order, would be rejected at random, each a linearization more. */
+#define RESIDUAL_ROUNDING_PX 1e-4f
 /* Below this heading step (rad) a candidate's rotation is the current one's turned by the step,
- * with sin and cos of the step from their series (sin to d^7, cos to d^8: remainders below
- * d^9 / 9! and d^10 / 10!, under 1e-17 at 0.05 rad, i.e. below the rounding of a double), rather
- * than two RTS calls. */
-#define SERIES_TURN 0.05
+ * with sin and cos of the step from their series (sin to d^5, cos to d^6: remainders below
+ * d^7 / 7! = 1.6e-13 and d^8 / 8! = 1e-15 at 0.05 rad, far below the float rounding). */
+#define SERIES_TURN 0.05f
 
-/* Landmark projections with their Jacobian since the last fw_ml_take_evaluations (the budget
- * model charges the double arithmetic of each, fw_ml.h). */
-static uint32_t fw_ml_evaluations;
+/* Work since the last fw_ml_take_work (fw_ml.h). */
+static fw_ml_work fw_ml_done;
 
-uint32_t fw_ml_take_evaluations(void) {
-  const uint32_t n = fw_ml_evaluations;
-  fw_ml_evaluations = 0;
-  return n;
+void fw_ml_take_work(fw_ml_work *work) {
+  *work = fw_ml_done;
+  memset(&fw_ml_done, 0, sizeof fw_ml_done);
 }
 
 static int is_finite(double v) { return v == v && v - v == 0.0; }
+static int is_finitef(float v) { return v == v && v - v == 0.0f; }
 
 /* (-pi, pi] by whole turns, no trig (atan2(sin a, cos a) cost three RTS calls; the two agree to
  * rounding). Non-finite stays non-finite (NaN), as atan2 gives. */
@@ -45,179 +54,187 @@ double fw_ml_wrap(double a) {
   return a;
 }
 
-/* ---- the equidistant camera (algo/camera/equidistant_fisheye.cpp) ---------------------------- */
+/* The same in float, for headings within a few turns (the iterations' candidates: a wrapped heading
+ * plus a solved step). */
+static float wrapf(float a) {
+  while (a > FW_PI_F) a -= FW_2PI_F;
+  while (a <= -FW_PI_F) a += FW_2PI_F;
+  return a;
+}
 
-static double k_px_per_rad(const fw_camera *c) { return c->k_px_per_deg * 180.0 / FW_PI; }
+/* ---- the equidistant camera (algo/camera/equidistant_fisheye.cpp) in float -------------------- */
+
+/* The camera's constants in float, converted once per fix (8 double operations and a division). */
+typedef struct camf {
+  float cx, cy, aspect, inv_aspect, k, inv_k, max_off_axis, side_k, aspect_k;
+  int mirror;
+} camf;
+
+static double k_px_per_rad(const fw_camera *c) { return c->k_px_per_deg * (180.0 / FW_PI); }
 
 static double max_off_axis_rad(const fw_camera *c) {
-  return (c->fov_deg > 0.0 ? c->fov_deg : 360.0) * 0.5 * FW_PI / 180.0;
+  return (c->fov_deg > 0.0 ? c->fov_deg : 360.0) * (0.5 * FW_PI / 180.0);
 }
 
-/* The pixel of a vehicle-frame ray; *rho_out, *omega_out: its distance from the axis and its angle
- * off the axis. */
-static int project_ray(const fw_camera *c, const double ray[3], double *u, double *v, double *rho_out,
-                       double *omega_out) {
-  const double rho = sqrt(ray[0] * ray[0] + ray[1] * ray[1]);
-  const double omega = atan2(rho, ray[2]);
-  double r, cos_az, sin_az;
-  *rho_out = rho;
-  *omega_out = omega;
-  if (!is_finite(ray[0]) || !is_finite(ray[1]) || !is_finite(ray[2]) || ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2] == 0.0)
-    return 0;
-  if (omega > max_off_axis_rad(c)) return 0;
-  r = k_px_per_rad(c) * omega; /* Eq. 8 with f(omega) = k omega */
-  cos_az = rho > 0.0 ? ray[0] / rho : 1.0;
-  sin_az = rho > 0.0 ? ray[1] / rho : 0.0;
-  *u = c->cx + (c->mirror ? 1.0 : -1.0) * r * sin_az;
-  *v = c->cy - r * cos_az * c->aspect;
-  return 1;
-}
-
-/* The pixel's angle off the optical axis (Eq. 8 inverted: omega = r / k), with its radius r and the
- * image-plane offsets (dv already divided by the aspect); no trig. */
-static double off_axis_of_pixel(const fw_camera *c, double u, double v, double *du, double *dv, double *r) {
-  *du = u - c->cx;
-  *dv = (v - c->cy) / c->aspect;
-  *r = sqrt(*du * *du + *dv * *dv);
-  return *r / k_px_per_rad(c);
-}
-
-/* The unit ray of a pixel; 0 beyond the lens's field of view. *omega: its angle off the axis. */
-static int unproject(const fw_camera *c, double u, double v, double ray[3], double *omega) {
-  double du, dv, r, s;
-  if (!is_finite(u) || !is_finite(v)) return 0;
-  *omega = off_axis_of_pixel(c, u, v, &du, &dv, &r);
-  if (*omega > max_off_axis_rad(c) + 1e-12) return 0;
-  if (r == 0.0) {
-    ray[0] = ray[1] = 0.0;
-    ray[2] = 1.0;
-    return 1;
-  }
-  s = sin(*omega);
-  ray[0] = s * (-dv / r);
-  ray[1] = s * ((c->mirror ? 1.0 : -1.0) * du / r);
-  ray[2] = cos(*omega);
-  return 1;
-}
-
-int fw_ml_usable_pixel(const fw_camera *c, double u, double v) {
-  double du, dv, r, omega;
-  if (!is_finite(u) || !is_finite(v) || u < 0 || v < 0 || u > c->width - 1 || v > c->height - 1) return 0;
-  omega = off_axis_of_pixel(c, u, v, &du, &dv, &r); /* = the unprojected ray's off-axis angle */
-  return omega <= max_off_axis_rad(c) + 1e-12 && omega * 180.0 / FW_PI <= c->max_off_axis_deg;
+static void camera_f(const fw_camera *c, camf *f) {
+  f->cx = (float)c->cx;
+  f->cy = (float)c->cy;
+  f->aspect = (float)c->aspect;
+  f->inv_aspect = 1.0f / f->aspect;
+  f->k = (float)k_px_per_rad(c);
+  f->inv_k = 1.0f / f->k;
+  f->max_off_axis = (float)max_off_axis_rad(c);
+  f->mirror = c->mirror;
+  f->side_k = c->mirror ? f->k : -f->k; /* u = cx -+ k g a_y: a sign, no RTS call */
+  f->aspect_k = f->aspect * f->k;
 }
 
 /* A pose with the cosine and sine of its heading, computed once for every landmark seen from it. */
-typedef struct rotated_pose {
-  fw_ml_pose p;
-  double ct, st;
-} rotated_pose;
+typedef struct posef {
+  float x, y, theta, ct, st;
+} posef;
 
-static void rotate(const fw_ml_pose *p, rotated_pose *r) {
-  r->p = *p;
-  r->ct = cos(p->theta);
-  r->st = sin(p->theta);
-}
+static void rotate(posef *p) { fw_sincosf(p->theta, &p->st, &p->ct); }
 
-/* `to` = the pose `p`, whose heading is from's turned by d (wrapped or not: the rotation is the
- * same); by the series for a small d (SERIES_TURN), else by rotate(). ~29 double operations
- * instead of two transcendental calls, once per candidate pose, i.e. per linearization of its
- * n >= 2 landmarks (systemc_model charges 15 of them with each evaluation, an upper bound). */
-static void turn(const rotated_pose *from, double d, const fw_ml_pose *p, rotated_pose *to) {
-  double d2, sd, cd;
+/* `to` (its x, y, theta set): its rotation is from's turned by d, the step from from's heading to
+ * to's (wrapped or not: the rotation is the same); by the series for a small d, else rotate().
+ * 20 float operations (fw_ml.h's count) instead of a sine and a cosine. */
+static void turn(const posef *from, float d, posef *to) {
+  float d2, sd, cd;
   if (!(d < SERIES_TURN && d > -SERIES_TURN)) {
-    rotate(p, to);
+    rotate(to);
     return;
   }
   d2 = d * d;
-  /* d - d^3/3! + d^5/5! - d^7/7! and 1 - d^2/2! + ... + d^8/8!, nested (the reciprocals fold at
-   * compile time: multiplications, no RTS division) */
-  sd = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
-  cd = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0) * (1.0 - d2 * (1.0 / 56.0))));
-  to->p = *p;
+  /* d - d^3/3! + d^5/5! and 1 - d^2/2! + d^4/4! - d^6/6!, nested (constants fold at compile time) */
+  sd = d * (1.0f - d2 * (1.0f / 6.0f - d2 * (1.0f / 120.0f)));
+  cd = 1.0f - d2 * (0.5f - d2 * (1.0f / 24.0f - d2 * (1.0f / 720.0f)));
   to->ct = from->ct * cd - from->st * sd;
   to->st = from->st * cd + from->ct * sd;
 }
 
-/* The landmark's ray in the vehicle frame from the pose (pose_projection.cpp, landmark_ray). */
-static void landmark_ray(const fw_camera *c, const rotated_pose *p, const fw_landmark *l, double ray[3]) {
-  const double dx = l->x_m - p->p.x, dy = l->y_m - p->p.y;
-  ray[0] = p->ct * dx + p->st * dy; /* R(theta)^T (P - t) */
-  ray[1] = -p->st * dx + p->ct * dy;
-  ray[2] = l->z_m - c->lens_height_m;
+/* The ray a = R(theta)^T (P - t) to a landmark at (lx, ly) and lh above the lens (pose_projection.cpp,
+ * landmark_ray): 8 operations. */
+static void landmark_ray(const posef *p, float lx, float ly, float lh, float a[3]) {
+  const float dx = lx - p->x, dy = ly - p->y;
+  a[0] = p->ct * dx + p->st * dy;
+  a[1] = p->ct * dy - p->st * dx;
+  a[2] = lh;
 }
 
-void fw_ml_project_all(const fw_camera *c, const fw_ml_pose *p, const fw_landmark *landmarks, unsigned count,
+/* The ray's angle off the axis (Eq. 8's omega) and its distance from the axis; 0 for no pixel
+ * (a zero or non-finite ray, or beyond the lens's field of view). */
+static int off_axis(const camf *c, const float a[3], float *rho, float *rho2, float *omega) {
+  *rho2 = a[0] * a[0] + a[1] * a[1];
+  if (!(*rho2 + a[2] * a[2] > 0.0f) || !is_finitef(*rho2)) return 0;
+  *rho = sqrtf(*rho2);
+  *omega = fw_atan2f(*rho, a[2]);
+  return !(*omega > c->max_off_axis);
+}
+
+/* Landmark predictions from a pose in float: each a projection as below without its Jacobian. */
+void fw_ml_project_all(const fw_camera *camera, const fw_ml_pose *pose, const fw_landmark *landmarks, unsigned count,
                        double *u, double *v, int *listed) {
-  rotated_pose rp;
+  camf c;
+  posef p;
   unsigned l;
-  rotate(p, &rp);
+  const float u_lo = -0.5f, v_lo = -0.5f, u_hi = (float)camera->width - 0.5f, v_hi = (float)camera->height - 0.5f;
+  camera_f(camera, &c);
+  p.x = (float)pose->x;
+  p.y = (float)pose->y;
+  p.theta = (float)pose->theta;
+  rotate(&p);
   for (l = 0; l < count; ++l) {
-    double ray[3], rho, omega;
-    landmark_ray(c, &rp, &landmarks[l], ray);
-    listed[l] = project_ray(c, ray, &u[l], &v[l], &rho, &omega) &&
-                !(u[l] < -0.5 || v[l] < -0.5 || u[l] > c->width - 0.5 || v[l] > c->height - 0.5);
+    float a[3], rho, rho2, omega, g, fu = 0.0f, fv = 0.0f;
+    landmark_ray(&p, (float)landmarks[l].x_m, (float)landmarks[l].y_m, (float)(landmarks[l].z_m - camera->lens_height_m),
+                 a);
+    listed[l] = off_axis(&c, a, &rho, &rho2, &omega);
+    if (listed[l]) {
+      g = rho > 0.0f ? c.k * omega / rho : 0.0f; /* r / rho, r = k omega (Eq. 8, f(omega) = k omega) */
+      fu = c.cx + (c.mirror ? g : -g) * a[1];
+      fv = c.cy - c.aspect * g * a[0];
+      listed[l] = !(fu < u_lo || fv < v_lo || fu > u_hi || fv > v_hi);
+    }
+    u[l] = (double)fu;
+    v[l] = (double)fv;
   }
+  fw_ml_done.predicted += count;
+}
+
+/* Inside the usable area (multi_landmark_tracker.cpp, inside_usable_area): on the sensor, and the
+ * pixel's off-axis angle r / k (Eq. 8 inverted) within the field of view and max_off_axis_deg -
+ * compared as squares, r^2 aspect^2 against (k limit aspect)^2, so no square root or division. */
+int fw_ml_usable_pixel(const fw_camera *c, double u, double v) {
+  const double a = c->aspect;
+  double du, dv, limit, fov_limit;
+  if (!is_finite(u) || !is_finite(v) || u < 0.0 || v < 0.0 || u > c->width - 1 || v > c->height - 1) return 0;
+  du = (u - c->cx) * a;
+  dv = v - c->cy; /* (v - cy) / aspect, times the aspect */
+  limit = c->max_off_axis_deg * (FW_PI / 180.0);
+  fov_limit = max_off_axis_rad(c) + 1e-12;
+  if (fov_limit < limit) limit = fov_limit;
+  if (limit < 0.0) return 0;
+  limit *= k_px_per_rad(c) * a;
+  return du * du + dv * dv <= limit * limit;
 }
 
 /* The pixel of a landmark and d pixel / d (x, y, theta), analytically (the reference takes central
- * differences, which cost the firmware 6 more projections, 24 RTS transcendentals, per landmark):
- * with the ray a = R(theta)^T (P - t), rho = |a_xy|, omega = atan2(rho, a_z), g = omega / rho,
- *   u = cx -+ k g a_y,  v = cy - aspect k g a_x          (project_ray, Eq. 8 with f = k omega)
+ * differences): with the ray a = R(theta)^T (P - t), rho = |a_xy|, omega = atan2(rho, a_z), g = omega / rho,
+ *   u = cx -+ k g a_y,  v = cy - aspect k g a_x          (Eq. 8 with f = k omega)
  *   dg/da_i = g' a_i / rho,  g' = (rho omega' - omega) / rho^2,  omega' = a_z / (rho^2 + a_z^2)
  *   da/dx = (-ct, st),  da/dy = (-st, -ct),  da/dtheta = (a_y, -a_x).
- * Above the lens (rho -> 0): g -> 1 / a_z, g' -> 0. Counted, besides the projection's sqrt and
- * atan2: ~35 double operations for the projection, ~50 for the Jacobian, ~55 where linearize sums
- * it into the normal equations (systemc_model: localize_double_ops_per_evaluation). */
-static int project_with_jacobian(const fw_camera *c, const rotated_pose *p, const fw_landmark *l, double *u, double *v,
-                                 double j[2][3]) {
-  const double side = c->mirror ? 1.0 : -1.0, k = k_px_per_rad(c);
-  double a[3], rho, omega, g, gp, du_da[2], dv_da[2], da[3][2];
-  int q;
-  landmark_ray(c, p, l, a);
-  if (!project_ray(c, a, u, v, &rho, &omega)) return 0;
-  if (rho > 1e-9 * (a[2] > 0.0 ? a[2] : -a[2])) {
+ * Above the lens (rho -> 0): g -> 1 / a_z, g' -> 0. Gives the pixel as its offset (du, dv) from
+ * (cx, cy). Its float operations are counted in fw_ml.h. */
+static int project_with_jacobian(const camf *c, const posef *p, float lx, float ly, float lh, float *du, float *dv,
+                                 float j[2][3]) {
+  float a[3], rho, rho2, omega, g, gr, p01, du0, du1, dv0, dv1;
+  landmark_ray(p, lx, ly, lh, a);
+  if (!off_axis(c, a, &rho, &rho2, &omega)) return 0;
+  if (rho > 1e-9f * lh) { /* lh > 0: measure() keeps only landmarks above the lens */
     g = omega / rho;
-    gp = (rho * a[2] / (rho * rho + a[2] * a[2]) - omega) / (rho * rho);
+    gr = (rho * a[2] / (rho2 + a[2] * a[2]) - omega) / (rho2 * rho); /* g' / rho */
   } else {
-    if (!(a[2] > 0.0)) return 0; /* on the axis behind the lens: no projection to differentiate */
-    g = 1.0 / a[2];
-    gp = 0.0;
+    g = 1.0f / a[2];
+    gr = 0.0f;
   }
-  /* u = cx + side k g a_y, v = cy - aspect k g a_x */
-  du_da[0] = side * k * (rho > 0.0 ? gp * a[0] / rho * a[1] : 0.0);
-  du_da[1] = side * k * (g + (rho > 0.0 ? gp * a[1] / rho * a[1] : 0.0));
-  dv_da[0] = -c->aspect * k * (g + (rho > 0.0 ? gp * a[0] / rho * a[0] : 0.0));
-  dv_da[1] = -c->aspect * k * (rho > 0.0 ? gp * a[1] / rho * a[0] : 0.0);
-  da[0][0] = -p->ct;
-  da[0][1] = p->st;
-  da[1][0] = -p->st;
-  da[1][1] = -p->ct;
-  da[2][0] = a[1];
-  da[2][1] = -a[0];
-  for (q = 0; q < 3; ++q) {
-    j[0][q] = du_da[0] * da[q][0] + du_da[1] * da[q][1];
-    j[1][q] = dv_da[0] * da[q][0] + dv_da[1] * da[q][1];
-  }
-  ++fw_ml_evaluations;
+  *du = c->side_k * g * a[1]; /* u - cx and v - cy: the residual of offsets from the centre has no */
+  *dv = -c->aspect_k * g * a[0]; /* rounding of a ~360 px sum (ulp 3e-5 px) */
+  /* d(u, v) / d(a_x, a_y) */
+  p01 = gr * a[0] * a[1];
+  du0 = c->side_k * p01;
+  du1 = c->side_k * (g + gr * a[1] * a[1]);
+  dv0 = -c->aspect_k * (g + gr * a[0] * a[0]);
+  dv1 = -c->aspect_k * p01;
+  /* times da / d(x, y, theta) */
+  j[0][0] = du1 * p->st - du0 * p->ct;
+  j[0][1] = -(du0 * p->st + du1 * p->ct);
+  j[0][2] = du0 * a[1] - du1 * a[0];
+  j[1][0] = dv1 * p->st - dv0 * p->ct;
+  j[1][1] = -(dv0 * p->st + dv1 * p->ct);
+  j[1][2] = dv0 * a[1] - dv1 * a[0];
+  ++fw_ml_done.evaluations;
   return 1;
 }
 
 /* ---- measured landmarks and the closed-form seed ---------------------------------------------- */
 
 typedef struct measured {
-  const fw_landmark *landmark;
-  double u, v;
-  double ray[3];
+  float du, dv;     /* the pixel's offset from (cx, cy) */
+  float lx, ly, lh; /* the landmark in the map, lh above the lens */
+  float vx, vy;     /* its position in the vehicle frame from the pixel (Eq. 10) */
 } measured;
 
-/* measured_landmarks.cpp: POSE_STATUS_OK or the reason there is no fix. */
-static int measure(const fw_site *s, const fw_observation *obs, int n, measured *m) {
+/* measured_landmarks.cpp: POSE_STATUS_OK or the reason there is no fix. Its degenerate-case tests
+ * in double on the inputs, as the reference's; the unprojection in float. */
+static int measure(const fw_site *s, const camf *c, const fw_observation *obs, int n, measured *m) {
   int i, j, one_place = 1;
   if (n < 2) return POSE_STATUS_TOO_FEW_LANDMARKS;
+  ++fw_ml_done.fixes;
   for (i = 0; i < n; ++i) {
     const fw_landmark *l;
-    double du, dv, omega;
+    double du, dv;
+    float fdu, fdv, r, omega, sn, cs, f;
+    ++fw_ml_done.landmarks;
     if (!is_finite(obs[i].u) || !is_finite(obs[i].v) || obs[i].landmark >= s->landmark_count) return POSE_STATUS_NOT_CONVERGED;
     for (j = 0; j < i; ++j)
       if (obs[j].landmark == obs[i].landmark) return POSE_STATUS_DEGENERATE_GEOMETRY;
@@ -226,16 +243,29 @@ static int measure(const fw_site *s, const fw_observation *obs, int n, measured 
     du = obs[i].u - s->camera.cx;
     dv = obs[i].v - s->camera.cy;
     if (du * du + dv * dv < 1e-12) return POSE_STATUS_DEGENERATE_GEOMETRY; /* at the image centre (1e-6 px) */
-    if (!unproject(&s->camera, obs[i].u, obs[i].v, m[i].ray, &omega)) return POSE_STATUS_DEGENERATE_GEOMETRY;
-    if (!(omega < 0.5 * FW_PI)) return POSE_STATUS_DEGENERATE_GEOMETRY; /* the ray's off-axis angle */
-    m[i].landmark = l;
-    m[i].u = obs[i].u;
-    m[i].v = obs[i].v;
+    m[i].du = (float)du;
+    m[i].dv = (float)dv;
+    m[i].lx = (float)l->x_m;
+    m[i].ly = (float)l->y_m;
+    m[i].lh = (float)(l->z_m - s->camera.lens_height_m);
+    /* the unit ray (sin omega (-dv, +-du) / r, cos omega), omega = r / k (Eq. 8 inverted) */
+    fdu = m[i].du;
+    fdv = m[i].dv * c->inv_aspect;
+    r = sqrtf(fdu * fdu + fdv * fdv);
+    omega = r * c->inv_k;
+    if (omega > c->max_off_axis + 1e-7f || !(omega < 0.5f * FW_PI_F)) return POSE_STATUS_DEGENERATE_GEOMETRY;
+    fw_sincosf(omega, &sn, &cs);
+    /* scaled to the landmark's height (Eq. 10): lh tan(omega) along the ray's azimuth */
+    f = r > 0.0f ? m[i].lh * sn / (cs * r) : 0.0f;
+    m[i].vx = -fdv * f;
+    m[i].vy = (c->mirror ? fdu : -fdu) * f;
   }
   for (i = 0; i < n; ++i)
     for (j = i + 1; j < n; ++j) {
-      const double du = m[i].u - m[j].u, dv = m[i].v - m[j].v;
-      const double dx = m[i].landmark->x_m - m[j].landmark->x_m, dy = m[i].landmark->y_m - m[j].landmark->y_m;
+      const double du = obs[i].u - obs[j].u, dv = obs[i].v - obs[j].v;
+      const fw_landmark *a = &s->landmarks[obs[i].landmark], *b = &s->landmarks[obs[j].landmark];
+      const double dx = a->x_m - b->x_m, dy = a->y_m - b->y_m;
+      ++fw_ml_done.pairs;
       if (du * du + dv * dv < 1e-12) return POSE_STATUS_DEGENERATE_GEOMETRY; /* 1e-6 px apart */
       if (dx * dx + dy * dy >= 1e-12) one_place = 0;                       /* 1e-6 m apart */
     }
@@ -243,182 +273,190 @@ static int measure(const fw_site *s, const fw_observation *obs, int n, measured 
 }
 
 /* corrected_closed_form.cpp: the rotation and translation that best carry the vehicle-frame
- * positions (Eq. 10) onto the map's, about their centroids. */
-static int closed_form(const fw_camera *c, const measured *m, int n, rotated_pose *rp) {
-  double vx[FW_MAX_LANDMARKS], vy[FW_MAX_LANDMARKS], mvx = 0, mvy = 0, mwx = 0, mwy = 0, cross = 0, dot = 0, theta, ct, st;
+ * positions (Eq. 10) onto the map's, about their centroids. The rotation's cosine and sine are
+ * those of atan2(cross, dot): dot / h and cross / h, h = |(cross, dot)|, no trig. */
+static int closed_form(const measured *m, int n, posef *p) {
+  float mvx = 0.0f, mvy = 0.0f, mwx = 0.0f, mwy = 0.0f, cross = 0.0f, dot = 0.0f, h2, inv_n, inv_h;
   int i;
   for (i = 0; i < n; ++i) {
-    const double scale = (m[i].landmark->z_m - c->lens_height_m) / m[i].ray[2];
-    vx[i] = m[i].ray[0] * scale;
-    vy[i] = m[i].ray[1] * scale;
-    mvx += vx[i];
-    mvy += vy[i];
-    mwx += m[i].landmark->x_m;
-    mwy += m[i].landmark->y_m;
+    mvx += m[i].vx;
+    mvy += m[i].vy;
+    mwx += m[i].lx;
+    mwy += m[i].ly;
   }
-  mvx /= n;
-  mvy /= n;
-  mwx /= n;
-  mwy /= n;
+  inv_n = 1.0f / (float)n;
+  mvx *= inv_n;
+  mvy *= inv_n;
+  mwx *= inv_n;
+  mwy *= inv_n;
   for (i = 0; i < n; ++i) {
-    const double ax = vx[i] - mvx, ay = vy[i] - mvy, bx = m[i].landmark->x_m - mwx, by = m[i].landmark->y_m - mwy;
+    const float ax = m[i].vx - mvx, ay = m[i].vy - mvy, bx = m[i].lx - mwx, by = m[i].ly - mwy;
     cross += ax * by - ay * bx;
     dot += ax * bx + ay * by;
   }
-  if (cross * cross + dot * dot < 1e-24) return 0; /* |(cross, dot)| < 1e-12 */
-  theta = atan2(cross, dot);
-  ct = cos(theta);
-  st = sin(theta);
-  rp->p.x = mwx - (ct * mvx - st * mvy);
-  rp->p.y = mwy - (st * mvx + ct * mvy);
-  rp->p.theta = fw_ml_wrap(theta);
-  rp->ct = ct; /* the seed's rotation, for its first linearization */
-  rp->st = st;
+  h2 = cross * cross + dot * dot;
+  if (!(h2 >= 1e-24f)) return 0; /* |(cross, dot)| < 1e-12 */
+  inv_h = 1.0f / sqrtf(h2);
+  p->ct = dot * inv_h;
+  p->st = cross * inv_h;
+  p->theta = wrapf(fw_atan2f(cross, dot));
+  p->x = mwx - (p->ct * mvx - p->st * mvy);
+  p->y = mwy - (p->st * mvx + p->ct * mvy);
   return 1;
 }
 
 /* ---- maximum likelihood (ml_estimator.cpp) ---------------------------------------------------- */
 
+/* spread: the sum of the residuals' magnitudes, which bounds the cost's float rounding (ml_fix). */
 typedef struct linearization {
-  double normal[3][3], gradient[3], cost;
+  float normal[3][3], gradient[3], cost, spread;
 } linearization;
 
-static int linearize(const fw_camera *c, const measured *m, int n, const rotated_pose *rp, linearization *lin) {
-  int i, a, b;
+static int linearize(const camf *c, const measured *m, int n, const posef *p, linearization *lin) {
+  int i, a;
   memset(lin, 0, sizeof *lin);
   for (i = 0; i < n; ++i) {
-    double u, v, j[2][3], r[2];
-    if (!project_with_jacobian(c, rp, m[i].landmark, &u, &v, j)) return 0;
-    r[0] = m[i].u - u;
-    r[1] = m[i].v - v;
-    lin->cost += r[0] * r[0] + r[1] * r[1];
-    for (a = 0; a < 3; ++a) {
-      lin->gradient[a] += j[0][a] * r[0] + j[1][a] * r[1];
-      for (b = 0; b < 3; ++b) lin->normal[a][b] += j[0][a] * j[0][b] + j[1][a] * j[1][b];
-    }
+    float du, dv, j[2][3], r0, r1;
+    if (!project_with_jacobian(c, p, m[i].lx, m[i].ly, m[i].lh, &du, &dv, j)) return 0;
+    r0 = m[i].du - du;
+    r1 = m[i].dv - dv;
+    lin->cost += r0 * r0 + r1 * r1;
+    lin->spread += (r0 < 0.0f ? -r0 : r0) + (r1 < 0.0f ? -r1 : r1);
+    for (a = 0; a < 3; ++a) lin->gradient[a] += j[0][a] * r0 + j[1][a] * r1;
+    /* the normal matrix's upper triangle; the lower one mirrored below */
+    lin->normal[0][0] += j[0][0] * j[0][0] + j[1][0] * j[1][0];
+    lin->normal[0][1] += j[0][0] * j[0][1] + j[1][0] * j[1][1];
+    lin->normal[0][2] += j[0][0] * j[0][2] + j[1][0] * j[1][2];
+    lin->normal[1][1] += j[0][1] * j[0][1] + j[1][1] * j[1][1];
+    lin->normal[1][2] += j[0][1] * j[0][2] + j[1][1] * j[1][2];
+    lin->normal[2][2] += j[0][2] * j[0][2] + j[1][2] * j[1][2];
   }
+  lin->normal[1][0] = lin->normal[0][1];
+  lin->normal[2][0] = lin->normal[0][2];
+  lin->normal[2][1] = lin->normal[1][2];
   return 1;
 }
 
 /* x = A^-1 b for a symmetric positive definite 3 x 3 (LDL^T); 0 if a pivot is not positive. */
-static int solve3(double a[3][3], const double b[3], double x[3]) {
-  double l[3][3] = {{0}}, d[3], y[3];
-  int i, j, k;
-  for (j = 0; j < 3; ++j) {
-    double s = a[j][j];
-    for (k = 0; k < j; ++k) s -= l[j][k] * l[j][k] * d[k];
-    d[j] = s;
-    if (!(s > 0.0)) return 0;
-    l[j][j] = 1.0;
-    for (i = j + 1; i < 3; ++i) {
-      double t = a[i][j];
-      for (k = 0; k < j; ++k) t -= l[i][k] * l[j][k] * d[k];
-      l[i][j] = t / d[j];
-    }
-  }
-  for (i = 0; i < 3; ++i) {
-    y[i] = b[i];
-    for (k = 0; k < i; ++k) y[i] -= l[i][k] * y[k];
-  }
-  for (i = 2; i >= 0; --i) {
-    x[i] = y[i] / d[i];
-    for (k = i + 1; k < 3; ++k) x[i] -= l[k][i] * x[k];
-  }
-  return is_finite(x[0]) && is_finite(x[1]) && is_finite(x[2]);
+static int solve3(float a[3][3], const float b[3], float x[3]) {
+  float l10, l20, l21, d0, d1, d2, y1, y2;
+  d0 = a[0][0];
+  if (!(d0 > 0.0f)) return 0;
+  l10 = a[1][0] / d0;
+  l20 = a[2][0] / d0;
+  d1 = a[1][1] - l10 * l10 * d0;
+  if (!(d1 > 0.0f)) return 0;
+  l21 = (a[2][1] - l20 * l10 * d0) / d1;
+  d2 = a[2][2] - l20 * l20 * d0 - l21 * l21 * d1;
+  if (!(d2 > 0.0f)) return 0;
+  y1 = b[1] - l10 * b[0];
+  y2 = b[2] - l20 * b[0] - l21 * y1;
+  x[2] = y2 / d2;
+  x[1] = y1 / d1 - l21 * x[2];
+  x[0] = b[0] / d0 - l10 * x[1] - l20 * x[2];
+  return is_finitef(x[0]) && is_finitef(x[1]) && is_finitef(x[2]);
 }
 
-/* The Cramer-Rao bound at the pose (crlb.cpp): (sum J^T J / sigma^2)^-1; 0 when singular. The
- * sum J^T J is the normal matrix of the linearization at the fix, which ml_fix already has (the
- * reference projects every landmark again for it: the same matrix to rounding). */
-static int crlb(double normal[3][3], double sigma, double cov[3][3]) {
-  double f[3][3], det, biggest = 0.0;
-  const double inv_var = 1.0 / (sigma * sigma);
+/* The Cramer-Rao bound at the pose (crlb.cpp): the diagonal of (sum J^T J / sigma^2)^-1, the
+ * variances of x, y and theta (the pose frame carries those alone); 0 when singular. The sum J^T J
+ * is the normal matrix of the linearization at the fix (the reference projects every landmark again
+ * for it: the same matrix to rounding). In double, as the reference's rank test (1e-12 relative)
+ * is below float's resolution; the test is of degree 3 in the matrix, so it is made on J^T J itself
+ * and sigma^2 applied to the inverse (one division instead of a scaling and six). Once per fix. */
+static int crlb(float normal[3][3], double sigma, double var[3]) {
+  double f[3][3], det, biggest = 0.0, c00, c01, c02, scale;
   int a, b;
   for (a = 0; a < 3; ++a)
-    for (b = 0; b < 3; ++b) f[a][b] = normal[a][b] * inv_var;
-  for (a = 0; a < 3; ++a)
-    for (b = 0; b < 3; ++b) biggest = fabs(f[a][b]) > biggest ? fabs(f[a][b]) : biggest;
-  det = f[0][0] * (f[1][1] * f[2][2] - f[1][2] * f[2][1]) - f[0][1] * (f[1][0] * f[2][2] - f[1][2] * f[2][0]) +
-        f[0][2] * (f[1][0] * f[2][1] - f[1][1] * f[2][0]);
+    for (b = a; b < 3; ++b) {
+      f[a][b] = f[b][a] = (double)normal[a][b];
+      biggest = fabs(f[a][b]) > biggest ? fabs(f[a][b]) : biggest;
+    }
+  c00 = f[1][1] * f[2][2] - f[1][2] * f[1][2];
+  c01 = f[0][2] * f[1][2] - f[0][1] * f[2][2];
+  c02 = f[0][1] * f[1][2] - f[0][2] * f[1][1];
+  det = f[0][0] * c00 + f[0][1] * c01 + f[0][2] * c02;
   /* rank below 3 relative to the largest entry (metres and radians are of one scale here) */
   if (!(fabs(det) > 1e-12 * biggest * biggest * biggest) || !is_finite(det)) return 0;
-  cov[0][0] = (f[1][1] * f[2][2] - f[1][2] * f[2][1]) / det;
-  cov[0][1] = (f[0][2] * f[2][1] - f[0][1] * f[2][2]) / det;
-  cov[0][2] = (f[0][1] * f[1][2] - f[0][2] * f[1][1]) / det;
-  cov[1][1] = (f[0][0] * f[2][2] - f[0][2] * f[2][0]) / det;
-  cov[1][2] = (f[0][2] * f[1][0] - f[0][0] * f[1][2]) / det;
-  cov[2][2] = (f[0][0] * f[1][1] - f[0][1] * f[1][0]) / det;
-  cov[1][0] = cov[0][1];
-  cov[2][0] = cov[0][2];
-  cov[2][1] = cov[1][2];
-  return is_finite(cov[0][0]) && is_finite(cov[1][1]) && is_finite(cov[2][2]);
+  scale = sigma * sigma / det;
+  var[0] = c00 * scale;
+  var[1] = (f[0][0] * f[2][2] - f[0][2] * f[0][2]) * scale;
+  var[2] = (f[0][0] * f[1][1] - f[0][1] * f[0][1]) * scale;
+  return is_finite(var[0]) && is_finite(var[1]) && is_finite(var[2]);
 }
 
-/* One ml fix from the measured landmarks: POSE_STATUS_*; *residual_rms in pixels. */
-static int ml_fix(const fw_camera *c, const measured *m, int n, double sigma, fw_ml_pose *pose, double cov[3][3],
-                  double *residual_rms) {
+/* One ml fix from the measured landmarks: POSE_STATUS_*; *residual_sq: the reprojection residual's
+ * mean square (pixels^2, the RMS squared: compared squared, no square root). */
+static int ml_fix(const camf *c, const measured *m, int n, double sigma, fw_ml_pose *pose, double var[3],
+                  float *residual_sq) {
   linearization current, next;
-  rotated_pose at;
-  double lambda = 1e-3;
+  posef at;
+  float lambda = 1e-3f;
   int converged = 0, iteration;
-  if (!closed_form(c, m, n, &at)) return POSE_STATUS_DEGENERATE_GEOMETRY;
-  *pose = at.p;
+  if (!closed_form(m, n, &at)) return POSE_STATUS_DEGENERATE_GEOMETRY;
   if (!linearize(c, m, n, &at, &current)) return POSE_STATUS_NOT_CONVERGED;
   for (iteration = 0; iteration < MAX_ITERATIONS && !converged; ++iteration) {
     int accepted = 0;
-    while (!accepted && lambda < 1e12) {
-      double damped[3][3], delta[3], norm_sq;
-      rotated_pose candidate;
-      int a, b;
-      for (a = 0; a < 3; ++a)
-        for (b = 0; b < 3; ++b) damped[a][b] = current.normal[a][b] * (a == b ? 1.0 + lambda : 1.0);
+    while (!accepted && lambda < 1e12f) {
+      float damped[3][3], delta[3], norm_sq;
+      const float damping = 1.0f + lambda;
+      posef candidate;
+      memcpy(damped, current.normal, sizeof damped);
+      damped[0][0] *= damping;
+      damped[1][1] *= damping;
+      damped[2][2] *= damping;
       if (!solve3(damped, current.gradient, delta)) break;
       norm_sq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
       if (norm_sq < STEP_TOLERANCE * STEP_TOLERANCE) {
         converged = 1;
         break;
       }
-      {
-        fw_ml_pose p;
-        p.x = pose->x + delta[0];
-        p.y = pose->y + delta[1];
-        p.theta = fw_ml_wrap(pose->theta + delta[2]);
-        turn(&at, delta[2], &p, &candidate);
-      }
-      if (linearize(c, m, n, &candidate, &next) && next.cost <= current.cost) {
-        *pose = candidate.p;
+      candidate.x = at.x + delta[0];
+      candidate.y = at.y + delta[1];
+      candidate.theta = wrapf(at.theta + delta[2]);
+      turn(&at, delta[2], &candidate);
+      if (linearize(c, m, n, &candidate, &next) &&
+          next.cost <= current.cost + 2.0f * RESIDUAL_ROUNDING_PX * (current.spread + next.spread)) {
         at = candidate;
         current = next;
-        lambda = lambda * 0.1 > 1e-9 ? lambda * 0.1 : 1e-9;
+        lambda *= 0.1f;
+        if (lambda < 1e-9f) lambda = 1e-9f;
         accepted = 1;
         if (norm_sq < SMALL_ACCEPTED_STEP * SMALL_ACCEPTED_STEP) converged = 1;
       } else {
-        lambda *= 10.0;
+        lambda *= 10.0f;
       }
     }
     if (!accepted && !converged) break;
   }
   if (!converged) return POSE_STATUS_NOT_CONVERGED;
-  if (!crlb(current.normal, sigma, cov)) return POSE_STATUS_DEGENERATE_GEOMETRY;
-  *residual_rms = sqrt(current.cost / (2.0 * n));
-  return is_finite(pose->x) && is_finite(pose->y) && is_finite(pose->theta) ? POSE_STATUS_OK : POSE_STATUS_NOT_CONVERGED;
+  if (!crlb(current.normal, sigma, var)) return POSE_STATUS_DEGENERATE_GEOMETRY;
+  pose->x = (double)at.x;
+  pose->y = (double)at.y;
+  pose->theta = (double)at.theta;
+  *residual_sq = current.cost / (float)(2 * n);
+  return is_finitef(at.x) && is_finitef(at.y) && is_finitef(at.theta) ? POSE_STATUS_OK : POSE_STATUS_NOT_CONVERGED;
 }
 
-static int fix_of(const fw_site *s, const fw_observation *obs, int n, double sigma, fw_ml_pose *pose, double cov[3][3],
-                  double *residual) {
+static int fix_of(const fw_site *s, const camf *c, const fw_observation *obs, int n, double sigma, fw_ml_pose *pose,
+                  double var[3], float *residual_sq) {
   static measured m[FW_MAX_LANDMARKS]; /* static: off the 8 KB stack (the firmware is not re-entrant) */
   int status;
   if (n > FW_MAX_LANDMARKS) return POSE_STATUS_DEGENERATE_GEOMETRY;
-  status = measure(s, obs, n, m);
-  return status != POSE_STATUS_OK ? status : ml_fix(&s->camera, m, n, sigma, pose, cov, residual);
+  status = measure(s, c, obs, n, m);
+  return status != POSE_STATUS_OK ? status : ml_fix(c, m, n, sigma, pose, var, residual_sq);
 }
+
+/* The consistency guard's limit, squared (a constant: no RTS call). */
+static const float max_residual_sq = (float)(TUNING_MAX_RESIDUAL_PX * TUNING_MAX_RESIDUAL_PX);
 
 int fw_ml_localize(const fw_site *s, const fw_observation *obs, int n, double sigma, pose_report *report,
                    int *used) {
   static fw_observation kept[FW_MAX_LANDMARKS], subset[FW_MAX_LANDMARKS]; /* off the stack */
   int index[FW_MAX_LANDMARKS];
   fw_ml_pose pose;
-  double cov[3][3], residual = 0.0;
+  camf c;
+  double var[3];
+  float residual_sq = 0.0f;
   int status, k, i, count = n;
   memset(report, 0, sizeof *report);
   if (used)
@@ -428,23 +466,26 @@ int fw_ml_localize(const fw_site *s, const fw_observation *obs, int n, double si
     kept[i] = obs[i];
     index[i] = i;
   }
-  status = fix_of(s, kept, count, sigma, &pose, cov, &residual);
+  camera_f(&s->camera, &c);
+  status = fix_of(s, &c, kept, count, sigma, &pose, var, &residual_sq);
   /* the consistency guard: drop the landmark whose removal lowers the residual most */
-  while (status == POSE_STATUS_OK && residual > TUNING_MAX_RESIDUAL_PX && count > 2) {
+  while (status == POSE_STATUS_OK && residual_sq > max_residual_sq && count > 2) {
     fw_ml_pose best_pose;
-    double best_cov[3][3], best_residual = 0.0;
+    double best_var[3];
+    float best_residual_sq = 0.0f;
     int drop = count;
     for (k = 0; k < count; ++k) {
       fw_ml_pose p;
-      double cv[3][3], r = 0.0;
+      double vr[3];
+      float r = 0.0f;
       int j, m = 0;
       for (j = 0; j < count; ++j)
         if (j != k) subset[m++] = kept[j];
-      if (fix_of(s, subset, m, sigma, &p, cv, &r) == POSE_STATUS_OK && (drop == count || r < best_residual)) {
+      if (fix_of(s, &c, subset, m, sigma, &p, vr, &r) == POSE_STATUS_OK && (drop == count || r < best_residual_sq)) {
         drop = k;
         best_pose = p;
-        best_residual = r;
-        memcpy(best_cov, cv, sizeof cv);
+        best_residual_sq = r;
+        memcpy(best_var, vr, sizeof vr);
       }
     }
     if (drop == count) break;
@@ -454,19 +495,19 @@ int fw_ml_localize(const fw_site *s, const fw_observation *obs, int n, double si
     }
     --count;
     pose = best_pose;
-    residual = best_residual;
-    memcpy(cov, best_cov, sizeof cov);
+    residual_sq = best_residual_sq;
+    memcpy(var, best_var, sizeof var);
   }
-  if (status == POSE_STATUS_OK && residual > TUNING_MAX_RESIDUAL_PX) status = POSE_STATUS_NOT_CONVERGED;
+  if (status == POSE_STATUS_OK && residual_sq > max_residual_sq) status = POSE_STATUS_NOT_CONVERGED;
   report->landmarks = (uint8_t)(status == POSE_STATUS_OK ? count : n);
   report->status = (uint8_t)status;
   if (status != POSE_STATUS_OK) return 0;
   report->x_m = pose.x;
   report->y_m = pose.y;
-  report->theta_deg = pose.theta * 180.0 / FW_PI;
-  report->sigma_x_m = sqrt(cov[0][0] > 0.0 ? cov[0][0] : 0.0);
-  report->sigma_y_m = sqrt(cov[1][1] > 0.0 ? cov[1][1] : 0.0);
-  report->sigma_theta_deg = sqrt(cov[2][2] > 0.0 ? cov[2][2] : 0.0) * 180.0 / FW_PI;
+  report->theta_deg = pose.theta * (180.0 / FW_PI);
+  report->sigma_x_m = (double)sqrtf((float)(var[0] > 0.0 ? var[0] : 0.0));
+  report->sigma_y_m = (double)sqrtf((float)(var[1] > 0.0 ? var[1] : 0.0));
+  report->sigma_theta_deg = (double)sqrtf((float)(var[2] > 0.0 ? var[2] : 0.0)) * (180.0 / FW_PI);
   if (used)
     for (i = 0; i < count; ++i) used[index[i]] = 1;
   return 1;

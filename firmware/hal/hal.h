@@ -93,11 +93,13 @@ typedef enum hal_work {
   HAL_WORK_WEIGHTING,       /* items = particles, size = ROI pixels per particle histogram */
   HAL_WORK_ROI_MATCH,       /* items = window positions tried, size = ROI pixels */
   HAL_WORK_RESAMPLING,      /* items = particles */
-  HAL_WORK_LOCALIZE,        /* items = landmarks used, size = landmark projections with Jacobian */
+  HAL_WORK_LOCALIZE,        /* items = landmarks measured, size = landmark projections with Jacobian */
   HAL_WORK_POSE_OUTPUT,     /* items = bytes sent */
   HAL_WORK_CENTROID,        /* FMEPF 4c-4d: items = centroid windows, size = pixels per window */
   HAL_WORK_RESEED,          /* FMEPF Step 1 / 4d's reseed: items = particles drawn */
   HAL_WORK_LEARN_MODEL,     /* FMEPF Step 1 / re-learning: items = bins the window holds, size = window pixels */
+  HAL_WORK_PREDICT,         /* the landmarks' pixels from the last fix: items = landmarks projected */
+  HAL_WORK_LOCALIZE_FIX,    /* items = fixes tried (each: its seed, CRLB, report), size = landmark pairs tested */
   HAL_WORK_KINDS
 } hal_work;
 

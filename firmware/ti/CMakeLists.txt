@@ -14,6 +14,7 @@ set(OMNINAV_DM6437_SOURCES
   firmware/app/fw_feature_shift.c
   firmware/app/fw_fmepf.c
   firmware/app/fw_frame_loop.c
+  firmware/app/fw_mathf.c
   firmware/app/fw_ml.c
   firmware/app/fw_round.c
   firmware/app/fw_site.c

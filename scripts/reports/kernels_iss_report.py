@@ -51,9 +51,13 @@ WORK_WHY = {
                    "operation); the analytic core charges a per-particle count of integer instructions",
     "centroid": "the mean-shift iterations around weighted_centroid_cn: their window arithmetic and the float "
                 "centre updates in soft-float; the analytic core charges a per-iteration count",
-    "localize": "fw_ml.c's Gauss-Newton in double: every double operation a libgcc soft-float call "
-                "(add, multiply, divide 50-300 cycles on GCC's code); the analytic core charges "
-                "`localize_double_ops_*` x `rts_double_op_cycles`",
+    "localize": "fw_ml.c's Gauss-Newton in float (fw_mathf.c's atan2, sin, cos): every float operation a "
+                "libgcc soft-float call (`__c6xabi_*`, tens of cycles on GCC's code); the analytic core charges "
+                "`localize_*` counts x `rts_float_op_cycles`, `rts_divf_cycles`, `rts_double_op_cycles`",
+    "predict": "fw_ml.c fw_ml_project_all from the last fix, in float: as `localize`, charged by `predict_*` counts",
+    "localize_fix": "no ISS cycles of its own: its mark follows `localize`'s at once, so the ISS attributes the "
+                    "fixes' code (closed form, CRLB) to `localize`; the analytic core charges it by "
+                    "`localize_*_per_fix` and `localize_double_ops_per_pair`",
     "roi_match": "the kernel (GCC's unpipelined loops, the kernel table below) and its ROI set-up",
     "mem_ddr2_uncached": "weighted_centroid_cn and fw_class_* read the capture frame's pixels in place, from "
                          "DDR2_FRAMES, which is not cacheable: every load is a DDR2 request (~23 cycles); the "

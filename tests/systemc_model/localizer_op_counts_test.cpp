@@ -1,0 +1,121 @@
+// The budget charges the firmware's localizer by operation counts (dm6437_params.hpp predict_* and
+// localize_*: float operations, float divisions, double operations and divisions per landmark,
+// projection, fix and pair). This test counts them in the code itself (localizer_op_counter.cpp:
+// fw_ml.c and fw_mathf.c with counting float and double types) on fixes in the paper's room, and
+// compares them with what other_code_cycles charges for the work the localizer reported
+// (fw_ml_take_work), each unit alone. The charge must cover the count (the parameters are upper
+// bounds: half an LM step per projection, the main path of a fix) and stay within a stated margin
+// of it, so a change of the code that the parameters do not follow fails here.
+#include "systemc_model/dm6437_params.hpp"
+#include "systemc_model/other_code_costs.hpp"
+#include "tests/systemc_model/localizer_op_counter.hpp"
+
+#include "firmware/app/fw_mathf.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+namespace omninav::sc {
+namespace {
+
+using test::CountedCamera;
+using test::CountedLandmark;
+using test::CountedObservation;
+using test::OpCounts;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The paper's room (host_ref/render/builtin_scenarios.cpp paper_room: A and B) and a third landmark.
+const CountedLandmark kLandmarks[3] = {{0.0, 0.0, 2.56}, {2.65, 0.0, 2.49}, {1.2, 1.1, 2.52}};
+const CountedCamera kCamera = {720, 576, 360.0, 288.0, 3.2, 1.0, 0, 0.87, 80.0, 185.0};
+
+// The landmark's pixel from a pose in plain double (Eq. 8, f(omega) = k omega, mirror 0).
+void project(const CountedLandmark& l, double x, double y, double theta, double* u, double* v) {
+  const double dx = l.x - x, dy = l.y - y, c = std::cos(theta), s = std::sin(theta);
+  const double ax = c * dx + s * dy, ay = -s * dx + c * dy, az = l.z - kCamera.lens_height_m;
+  const double rho = std::hypot(ax, ay), r = kCamera.k_px_per_deg * 180.0 / kPi * std::atan2(rho, az);
+  *u = kCamera.cx - r * ay / rho;
+  *v = kCamera.cy - r * ax / rho;
+}
+
+// What other_code_cycles charges for the frame's localizer marks in one unit alone (the other
+// units' costs zero, no per-mark overhead, without fw_frame_loop.c's velocity, which is not counted here).
+double charged(const OpCounts& w, bool predicted, double Dm6437Params::*unit) {
+  Dm6437Params p;
+  fw_tracker_tuning tuning{};
+  p.other_step_cycles = 0.0;
+  p.rts_float_op_cycles = p.rts_divf_cycles = p.rts_double_op_cycles = p.rts_divd_cycles = 0.0;
+  p.localize_velocity_double_ops = p.localize_velocity_double_divisions = 0.0;  // fw_frame_loop.c's
+  p.frame_loop_predict_double_ops_per_landmark = p.frame_loop_localize_double_ops_per_landmark = 0.0;
+  p.*unit = 1.0;
+  return other_code_cycles(p, tuning, HAL_WORK_LOCALIZE, w.landmarks, w.evaluations) +
+         other_code_cycles(p, tuning, HAL_WORK_LOCALIZE_FIX, w.fixes, w.pairs) +
+         (predicted ? other_code_cycles(p, tuning, HAL_WORK_PREDICT, w.predicted, 0) : 0.0);
+}
+
+// Each fix alone, from every Table 2 pose, with 2 and 3 landmarks, with and without the frame's
+// prediction, and a fixed pattern of pixel noise (+-0.3 px) so the iterations run as on rendered frames.
+TEST(LocalizerOpCounts, TheBudgetsChargeCoversWhatTheCodeDoesWithinItsMargin) {
+  const double poses[8][3] = {{2.10, -2.14, 14}, {1.86, -1.60, 25}, {1.59, -1.33, 17}, {1.46, -0.80, 9},
+                              {1.33, -0.23, 6},   {1.19, 0.53, 7},   {1.06, 1.05, 15},  {0.80, 1.59, 11}};
+  const std::pair<const char*, double Dm6437Params::*> units[4] = {
+      {"float ops", &Dm6437Params::rts_float_op_cycles},
+      {"float divisions", &Dm6437Params::rts_divf_cycles},
+      {"double ops", &Dm6437Params::rts_double_op_cycles},
+      {"double divisions", &Dm6437Params::rts_divd_cycles}};
+  double lowest[4] = {1e9, 1e9, 1e9, 1e9}, highest[4] = {0, 0, 0, 0};
+  long fixes = 0, evaluations = 0;
+  for (int n = 2; n <= 3; ++n)
+    for (const auto& pose : poses)
+      for (int with_prediction = 0; with_prediction < 2; ++with_prediction) {
+        CountedObservation obs[3];
+        for (int i = 0; i < n; ++i) {
+          obs[i].landmark = i;
+          project(kLandmarks[i], pose[0], pose[1], pose[2] * kPi / 180.0, &obs[i].u, &obs[i].v);
+          obs[i].u += i % 2 ? 0.3 : -0.2;
+          obs[i].v += i % 2 ? -0.1 : 0.25;
+        }
+        const double from[3] = {pose[0] + 0.01, pose[1] - 0.01, (pose[2] + 0.5) * kPi / 180.0};
+        int status = -1;
+        const OpCounts c = test::counted_localize(kCamera, kLandmarks, 3, obs, n, with_prediction ? from : nullptr, &status);
+        ASSERT_EQ(status, 0) << n << " landmarks from " << pose[0] << ", " << pose[1];
+        ++fixes;
+        evaluations += c.evaluations;
+        const long counted[4] = {c.float_ops, c.float_divisions, c.double_ops, c.double_divisions};
+        for (int k = 0; k < 4; ++k) {
+          const double charge = charged(c, with_prediction != 0, units[k].second);
+          EXPECT_GE(charge, static_cast<double>(counted[k])) << units[k].first << ", " << n << " landmarks from " << pose[0];
+          const double ratio = counted[k] > 0 ? charge / static_cast<double>(counted[k]) : 1.0;
+          lowest[k] = std::min(lowest[k], ratio);
+          highest[k] = std::max(highest[k], ratio);
+        }
+        // every sqrtf is an RTS call the model charges as it happens: one per landmark measured,
+        // projection (with Jacobian or predicted), fix's seed, and the report's three sigmas
+        EXPECT_EQ(c.sqrtf_calls, static_cast<long>(c.landmarks + c.evaluations + c.predicted + c.fixes + 3));
+      }
+  std::printf("%ld fixes, %.2f projections with Jacobian a fix; charged / counted:", fixes,
+              static_cast<double>(evaluations) / static_cast<double>(fixes));
+  for (int k = 0; k < 4; ++k) std::printf(" %s %.3f-%.3f;", units[k].first, lowest[k], highest[k]);
+  std::printf("\n");
+  // The margin the upper bounds leave over what ran (measured: float ops 1.03-1.12, float divisions
+  // 1.00-1.14, double ops and divisions exact).
+  for (int k = 0; k < 4; ++k) EXPECT_LE(highest[k], 1.2) << units[k].first;  // measured 1.143
+}
+
+// fw_mathf's functions on their main path cost what fw_mathf.h says.
+TEST(LocalizerOpCounts, FloatTrigCostsItsStatedOperations) {
+  const OpCounts a = test::counted_atan2f(0.7f, -0.4f);  // steep, and folded into the second quadrant
+  EXPECT_EQ(a.float_ops, FW_ATAN2F_OPS);
+  EXPECT_EQ(a.float_divisions, FW_ATAN2F_DIVISIONS);
+  const OpCounts s = test::counted_sincosf(2.5f);
+  EXPECT_EQ(s.float_ops, FW_SINCOSF_OPS);
+  EXPECT_EQ(s.float_divisions, 0);
+  EXPECT_EQ(s.double_ops + a.double_ops, 0);
+}
+
+}  // namespace
+}  // namespace omninav::sc
