@@ -11,23 +11,23 @@
 #define FW_PI_F 3.14159265f
 #define FW_2PI_F 6.28318531f
 #define MAX_ITERATIONS 100 /* ml_estimator.cpp */
-/* Converged when a proposed step is below 1e-5 (m and rad: it is not tried), or an accepted step
- * below 1e-5 (the next would be ~1e-10, the iteration being quadratic there). Near the optimum a
- * (nearly undamped) Gauss-Newton step is the distance to it, so the pose left is within ~1e-5 m
- * and rad of the optimum: 100 times below the pose frame's 1 mm, 17 times below its 0.01 deg.
- * The reference goes on to 1e-12 / 1e-10, which costs the firmware one more linearization of
- * every landmark in most frames, and rejected steps at the rounding level. Compared squared. */
+/* Converged when a proposed step is below 5e-4 (m and rad): it is then taken untried, and no
+ * linearization is made at the pose it gives. Why that pose is as good as the reference's: near the
+ * optimum a (nearly undamped: lambda <= 1e-4 after an accepted step) Gauss-Newton step s leaves an
+ * error of about rate |s| + C |s|^2, the rate that of a small-residual problem (residual x the
+ * projection's curvature / J^2 ~ 0.3 px x 50 px/m^2 / (110 px/m)^2 ~ 1.5e-3) and C ~ 0.5 /m (the
+ * projection's second derivative over its first at ~2 m): under 1.5e-6 m and rad at |s| = 5e-4,
+ * 700 times below the pose frame's 1 mm and 100 times below its 0.01 deg. The reference
+ * iterates to a step of 1e-12; each linearization it makes beyond this one is every landmark's
+ * projection and Jacobian again (the "converged" test's linearization: most frames one, some two).
+ * A step tried is >= 5e-4, so its cost reduction, ~(110 px/m x 5e-4 m)^2 per coordinate, is 1e4
+ * times the float rounding of the cost (fw_ml.h): the reference's acceptance test, next <= current,
+ * decides it as in double. Only a step proposed with no rejection before it in its iteration is
+ * taken untried: after a rejection the model is not trusted, and a proposed step below 1e-5 stops
+ * the iterations where they are (a pose within ~1e-5 of the optimum, as the reference's
+ * tolerance would leave it to within 1 mm / 0.01 deg). Compared squared. */
+#define UNTRIED_STEP 5e-4f
 #define STEP_TOLERANCE 1e-5f
-#define SMALL_ACCEPTED_STEP 1e-5f
-/* The float rounding of a residual (pixels), bounded: the projection's off-axis angle is within
- * 1.9e-7 rad of atan2's (fw_mathf.h), times k (~180 px/rad at the paper's 3.2 px/deg) 3.5e-5 px,
- * its product with the ray's azimuth and the offset's subtraction a few roundings of ~100 px
- * (6e-6 px each): under 1e-4 px a coordinate. A candidate's cost is then known to
- * 2 * 1e-4 * sum |r|, and a step whose cost is within that of the current one's counts as not
- * increasing it (the reference's test, next <= current, in double). Without this, steps of
- * 1e-5 to 3e-5 m, whose cost reduction |J d|^2 ~ (110 px/m x 2e-5 m)^2 x 4 ~ 2e-5 px^2 is of the
- * rounding's order, would be rejected at random, each a linearization more. */
-#define RESIDUAL_ROUNDING_PX 1e-4f
 /* Below this heading step (rad) a candidate's rotation is the current one's turned by the step,
  * with sin and cos of the step from their series (sin to d^5, cos to d^6: remainders below
  * d^7 / 7! = 1.6e-13 and d^8 / 8! = 1e-15 at 0.05 rad, far below the float rounding). */
@@ -307,9 +307,8 @@ static int closed_form(const measured *m, int n, posef *p) {
 
 /* ---- maximum likelihood (ml_estimator.cpp) ---------------------------------------------------- */
 
-/* spread: the sum of the residuals' magnitudes, which bounds the cost's float rounding (ml_fix). */
 typedef struct linearization {
-  float normal[3][3], gradient[3], cost, spread;
+  float normal[3][3], gradient[3], cost;
 } linearization;
 
 static int linearize(const camf *c, const measured *m, int n, const posef *p, linearization *lin) {
@@ -321,7 +320,6 @@ static int linearize(const camf *c, const measured *m, int n, const posef *p, li
     r0 = m[i].du - du;
     r1 = m[i].dv - dv;
     lin->cost += r0 * r0 + r1 * r1;
-    lin->spread += (r0 < 0.0f ? -r0 : r0) + (r1 < 0.0f ? -r1 : r1);
     for (a = 0; a < 3; ++a) lin->gradient[a] += j[0][a] * r0 + j[1][a] * r1;
     /* the normal matrix's upper triangle; the lower one mirrored below */
     lin->normal[0][0] += j[0][0] * j[0][0] + j[1][0] * j[1][0];
@@ -395,7 +393,7 @@ static int ml_fix(const camf *c, const measured *m, int n, double sigma, fw_ml_p
   if (!closed_form(m, n, &at)) return POSE_STATUS_DEGENERATE_GEOMETRY;
   if (!linearize(c, m, n, &at, &current)) return POSE_STATUS_NOT_CONVERGED;
   for (iteration = 0; iteration < MAX_ITERATIONS && !converged; ++iteration) {
-    int accepted = 0;
+    int accepted = 0, rejected = 0;
     while (!accepted && lambda < 1e12f) {
       float damped[3][3], delta[3], norm_sq;
       const float damping = 1.0f + lambda;
@@ -406,7 +404,14 @@ static int ml_fix(const camf *c, const measured *m, int n, double sigma, fw_ml_p
       damped[2][2] *= damping;
       if (!solve3(damped, current.gradient, delta)) break;
       norm_sq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
-      if (norm_sq < STEP_TOLERANCE * STEP_TOLERANCE) {
+      if (rejected == 0 && norm_sq < UNTRIED_STEP * UNTRIED_STEP) { /* the last step, untried */
+        at.x += delta[0];
+        at.y += delta[1];
+        at.theta = wrapf(at.theta + delta[2]);
+        converged = 1;
+        break;
+      }
+      if (norm_sq < STEP_TOLERANCE * STEP_TOLERANCE) { /* after a rejection: not taken */
         converged = 1;
         break;
       }
@@ -414,16 +419,15 @@ static int ml_fix(const camf *c, const measured *m, int n, double sigma, fw_ml_p
       candidate.y = at.y + delta[1];
       candidate.theta = wrapf(at.theta + delta[2]);
       turn(&at, delta[2], &candidate);
-      if (linearize(c, m, n, &candidate, &next) &&
-          next.cost <= current.cost + 2.0f * RESIDUAL_ROUNDING_PX * (current.spread + next.spread)) {
+      if (linearize(c, m, n, &candidate, &next) && next.cost <= current.cost) {
         at = candidate;
         current = next;
         lambda *= 0.1f;
         if (lambda < 1e-9f) lambda = 1e-9f;
         accepted = 1;
-        if (norm_sq < SMALL_ACCEPTED_STEP * SMALL_ACCEPTED_STEP) converged = 1;
       } else {
         lambda *= 10.0f;
+        ++rejected;
       }
     }
     if (!accepted && !converged) break;

@@ -101,9 +101,10 @@ TEST(LocalizerOpCounts, TheBudgetsChargeCoversWhatTheCodeDoesWithinItsMargin) {
               static_cast<double>(evaluations) / static_cast<double>(fixes));
   for (int k = 0; k < 4; ++k) std::printf(" %s %.3f-%.3f;", units[k].first, lowest[k], highest[k]);
   std::printf("\n");
-  // The margin the upper bounds leave over what ran (measured: float ops 1.03-1.12, float divisions
-  // 1.00-1.14, double ops and divisions exact).
-  for (int k = 0; k < 4; ++k) EXPECT_LE(highest[k], 1.2) << units[k].first;  // measured 1.143
+  // The margin the upper bounds leave over what ran (measured: float ops 1.09-1.18, float divisions
+  // 1.14-1.27 - a fix that converges on its seed's step has no step tried, yet each projection is
+  // charged half of one -, double ops and divisions exact).
+  for (int k = 0; k < 4; ++k) EXPECT_LE(highest[k], 1.3) << units[k].first;  // measured 1.27
 }
 
 // fw_mathf's functions on their main path cost what fw_mathf.h says.
