@@ -140,7 +140,8 @@ TEST_F(BudgetCli, SweepFitsWhatTheFirmwareCostsPerTrack) {
   }
   // Measured (seed 1, 100 particles, 8 frames): 2 tracks 270 k cycles a steady frame, 8 tracks 917 k,
   // 16 tracks 1759 k: each of the 14 more costs one tracker's update (12 of them paged) and one more
-  // landmark in the ML fix, ~106 k, and the fit says so.
+  // landmark in the ML fix, ~106 k, and the fit says so (with the float localizer: 194 k, 711 k,
+  // 1481 k, ~92 k).
   const double two = b["points"][0]["steady_cycles_p50"], sixteen = b["points"][2]["steady_cycles_p50"];
   const double per_track = (sixteen - two) / 14.0;
   EXPECT_GT(per_track, 60e3);
@@ -148,9 +149,12 @@ TEST_F(BudgetCli, SweepFitsWhatTheFirmwareCostsPerTrack) {
   const nlohmann::json& fit = b["fit"];
   EXPECT_TRUE(fit["per_track_particle_cycles"].is_null());  // one particle count
   EXPECT_NEAR(fit["per_track_cycles_at_100_particles"].get<double>(), per_track, 0.1 * per_track);
-  // Measured: the worst of the three points 1.24% off the line (a fit, not a model: over 2..128 tracks
-  // it is off by up to 115% at 2, the ML fix's cost stops growing at 16 landmarks).
-  EXPECT_LT(fit["max_residual_pct"].get<double>(), 3.0);
+  // Measured: the worst of the three points 1.24% off the line with the double localizer, 6.63% (at 2
+  // tracks: 194 k, 711 k, 1481 k cycles) since fw_ml.c runs in float (ab89490): its per-landmark work
+  // fell more than its per-pair tests (n (n - 1) / 2 of 12 double ops: 115 k cycles of 1481 k at 16) and the
+  // iterations' count, so the curvature shows (a fit, not a model: over 2..128 tracks it is off by
+  // up to 115% at 2, the ML fix's cost stops growing at 16 landmarks).
+  EXPECT_LT(fit["max_residual_pct"].get<double>(), 8.0);
   ASSERT_EQ(fit["residuals"].size(), 3u);
   EXPECT_EQ(b["frame_cycles_at_25fps"], 23760000);
   EXPECT_GT(b["tracks_at_25fps_100_particles"].get<int>(), 16);
