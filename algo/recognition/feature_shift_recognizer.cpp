@@ -25,11 +25,18 @@ std::vector<Detection> FeatureShiftRecognizer::detect(const Frame& frame, const 
 std::vector<Detection> FeatureShiftRecognizer::detect(const Frame& frame, const ColorBox& color,
                                                       const Eigen::Vector2d& search_centre,
                                                       const cv::Rect& search_area) const {
+  return detect(frame, color, search_centre, search_area, {});
+}
+
+std::vector<Detection> FeatureShiftRecognizer::detect(const Frame& frame, const ColorBox& color,
+                                                      const Eigen::Vector2d& search_centre, const cv::Rect& search_area,
+                                                      const std::vector<FollowedBlob>& followed) const {
   std::vector<Detection> found;
   if (frame.uyvy.empty() || frame.width() < config_.window_px || frame.height() < config_.window_px) return found;
   ClassMembership members(frame, color, config_.box_tolerance, search_area);
   const cv::Rect image = members.area();
   if (image.width < config_.window_px || image.height < config_.window_px) return found;
+  for (const FollowedBlob& f : followed) members.suppress_blobs(square_at(f.centre, f.side));
   const double base_window = config_.window_px;
   const double largest_window = std::max(base_window, static_cast<double>(config_.max_window_px));
   const double whole_side = 2.0 * std::max(image.width, image.height);  // covers the area from anywhere

@@ -22,7 +22,10 @@
 // candidate window. A clean background grows fast (s = 2); a noisy one grows slowly (down to 1.5)
 // so that clutter entering the region pulls the centre less.
 // Repeated colours: after a detection is accepted its window is suppressed and the search restarts
-// from Step 1, up to max_detections_per_class.
+// from Step 1, up to max_detections_per_class. Blobs trackers already follow (`followed`) are set
+// aside before Step 1: with many landmarks of one colour in the searched area they would otherwise
+// be found again first and use up every detection, so a waiting landmark of that colour would never
+// be reached (issue 12: 256 landmarks, ~11 a colour, 15 never acquired).
 // Apparent size: in a fisheye the same landmark is ~10 px near the horizon and 60 px or more at the
 // zenith. With max_window_px set, Step 2 doubles the target window while the blob overflows it, so
 // each detection carries the window it fits in and its member count (its measured size).
@@ -74,6 +77,13 @@ struct RecognizerConfig {
   double overflow_fill = 0.5;
 };
 
+// A blob a tracker follows: every blob with a member in the `side`-pixel square at `centre` is
+// set aside (8-connected, as a rejected candidate's).
+struct FollowedBlob {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  int side = 0;
+};
+
 class FeatureShiftRecognizer {
  public:
   explicit FeatureShiftRecognizer(RecognizerConfig config = {});
@@ -86,6 +96,9 @@ class FeatureShiftRecognizer {
   // is then that area, and nothing outside it is read.
   std::vector<Detection> detect(const Frame& frame, const ColorBox& color, const Eigen::Vector2d& search_centre,
                                 const cv::Rect& search_area) const;
+  // The same, the blobs of `followed` set aside first (they are never detected).
+  std::vector<Detection> detect(const Frame& frame, const ColorBox& color, const Eigen::Vector2d& search_centre,
+                                const cv::Rect& search_area, const std::vector<FollowedBlob>& followed) const;
 
   const RecognizerConfig& config() const { return config_; }
 

@@ -253,9 +253,11 @@ void MultiLandmarkTracker::recognize_missing(const Frame& frame, const PosePredi
       area = area.area() > 0 ? (area | gate) : gate;
       if (s == waiting.front()) centre = *p;
     }
-    std::vector<Detection> found = all_predicted
-                                       ? recognizer_.detect(frame, waiting.front()->color, centre, area)
-                                       : recognizer_.detect(frame, waiting.front()->color, centre);
+    // The blobs this colour's tracks follow are set aside, so the detections go to waiting ones.
+    std::vector<FollowedBlob> followed;
+    for (const Slot* t : tracked) followed.push_back({t->track.center, span(*t)});
+    if (!all_predicted) area = cv::Rect(0, 0, frame.width(), frame.height());
+    std::vector<Detection> found = recognizer_.detect(frame, waiting.front()->color, centre, area, followed);
     found.erase(std::remove_if(found.begin(), found.end(),
                                [&](const Detection& d) {
                                  if (!inside_usable_area(d.center)) return true;

@@ -248,7 +248,8 @@ static void suppress_blobs(membership *m, fw_rect rect) {
 #define OVERFLOW_FILL 0.5
 
 int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int window_px, int max_window_px,
-                            double centre_u, double centre_v, fw_rect area, uint8_t *l2, uint32_t l2_bytes,
+                            double centre_u, double centre_v, fw_rect area, const fw_followed *followed,
+                            unsigned followed_count, uint8_t *l2, uint32_t l2_bytes,
                             fw_blob found[FW_RECOGNIZER_MAX_DETECTIONS]) {
   static membership m; /* off the stack */
   fw_rect frame_rect, image;
@@ -257,6 +258,7 @@ int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int w
   const int any_size = max_window_px > window_px;
   double whole_side;
   int n = 0, d, i, j;
+  unsigned k;
   if (f->width < window_px || f->height < window_px) return 0;
   frame_rect.x = frame_rect.y = 0;
   frame_rect.w = f->width;
@@ -265,6 +267,7 @@ int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int w
   image = m.area;
   if (image.w < window_px || image.h < window_px) return 0;
   build_mask(&m, f, color, TUNING_RECOGNIZER_BOX_TOLERANCE, l2, l2_bytes);
+  for (k = 0; k < followed_count; ++k) suppress_blobs(&m, square_at(followed[k].u, followed[k].v, followed[k].side));
   whole_side = 2.0 * imax(image.w, image.h); /* covers the area from anywhere */
   for (d = 0; d < TUNING_RECOGNIZER_MAX_DETECTIONS_PER_CLASS && n < FW_RECOGNIZER_MAX_DETECTIONS; ++d) {
     double side = TUNING_RECOGNIZER_INITIAL_REGION_FRACTION * imin(f->width, f->height);

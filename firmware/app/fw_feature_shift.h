@@ -40,16 +40,25 @@ typedef struct fw_blob {
   double extent_px; /* the blob's length along its major axis (fw_blob_moments.h) */
 } fw_blob;
 
+/* A blob a tracker follows (feature_shift_recognizer.hpp, FollowedBlob): every blob with a member
+ * in the `side`-pixel square at (u, v) is set aside before Step 1, so that with many landmarks of
+ * one colour the detections go to those not yet tracked. */
+typedef struct fw_followed {
+  double u, v;
+  int side;
+} fw_followed;
+
 /* Every blob of colour class `color` found in `area` (clipped to the frame), best score first,
  * starting Step 1 at (centre_u, centre_v); window_px the target window side. l2 (l2_bytes, 8-byte
  * aligned; may be null: the frame is then read in DDR2) receives bands of the area's frame rows by
  * EDMA (channel 0) for the class map kernel. max_window_px >
  * window_px: landmarks of any apparent size (the reference's RecognizerConfig::max_window_px) -
  * Step 2 doubles the window, up to this side, while a candidate with enough members is not
- * compact, and a blob that still fills half of the largest window is a large patch. Returns the
- * count. */
+ * compact, and a blob that still fills half of the largest window is a large patch. The
+ * `followed_count` blobs of `followed` (may be null when 0) are never detected. Returns the count. */
 int fw_feature_shift_detect(const hal_frame *frame, const fw_color_box *color, int window_px, int max_window_px,
-                            double centre_u, double centre_v, fw_rect area, uint8_t *l2, uint32_t l2_bytes,
+                            double centre_u, double centre_v, fw_rect area, const fw_followed *followed,
+                            unsigned followed_count, uint8_t *l2, uint32_t l2_bytes,
                             fw_blob found[FW_RECOGNIZER_MAX_DETECTIONS]);
 
 #ifdef __cplusplus

@@ -304,6 +304,12 @@ typedef struct fw_found {
 } fw_found;
 static fw_found fw_found_list[FW_MAX_FOUND];
 static fw_blob fw_blobs[FW_RECOGNIZER_MAX_DETECTIONS];
+/* This colour's tracked blobs, set aside by the search: 6 KB at 256 landmarks, read once a search,
+ * so in DDR2 (the linker scripts place fw_ddr2_* there), not in the L2 the trackers need. */
+#ifdef __TI_COMPILER_VERSION__
+#pragma DATA_SECTION(fw_ddr2_followed, ".ddr2data")
+#endif
+static fw_followed fw_ddr2_followed[FW_MAP_MAX_LANDMARKS];
 
 /* The tracker's window: TUNING_WINDOW_PER_BLOB_SIZE x the blob's diameter, within
  * [TUNING_MIN_WINDOW_PX, tuning.roi_px] (multi_landmark_tracker.cpp, start). */
@@ -345,7 +351,7 @@ static int start_track(unsigned l, const hal_frame *frame, const fw_found *d) {
 }
 
 static void recognize_colour(const hal_frame *frame, unsigned colour) {
-  unsigned l, k, n, waiting = 0, all_predicted = 1, first = FW_MAP_MAX_LANDMARKS;
+  unsigned l, k, n, waiting = 0, all_predicted = 1, first = FW_MAP_MAX_LANDMARKS, followed = 0;
   fw_rect area;
   double cu = fw_config.camera.cx, cv = fw_config.camera.cy;
   area.x = area.y = area.w = area.h = 0;
@@ -385,11 +391,19 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
     area.w = frame->width;
     area.h = frame->height;
   }
+  /* the blobs this colour's tracks follow are set aside, so the detections go to waiting ones */
+  for (l = 0; l < fw_config.landmark_count; ++l) {
+    if (fw_config.landmarks[l].color != colour || !has_track(l)) continue;
+    fw_ddr2_followed[followed].u = fw_states[l].u;
+    fw_ddr2_followed[followed].v = fw_states[l].v;
+    fw_ddr2_followed[followed].side = span(l);
+    ++followed;
+  }
   /* auto_window: from TUNING_WINDOW_START_PX, doubled while a blob overflows it (window_size_rule.h) */
   n = (unsigned)fw_feature_shift_detect(frame, &fw_config.colors[colour],
                                         auto_window() ? TUNING_WINDOW_START_PX : fw_config.tuning.roi_px,
-                                        auto_window() ? TUNING_WINDOW_MAX_PX : 0, cu, cv, area, fw_l2.roi,
-                                        FW_SEARCH_BYTES, fw_blobs);
+                                        auto_window() ? TUNING_WINDOW_MAX_PX : 0, cu, cv, area, fw_ddr2_followed,
+                                        followed, fw_l2.roi, FW_SEARCH_BYTES, fw_blobs);
   for (k = 0; k < n; ++k) {
     fw_found_list[k].u = fw_blobs[k].u;
     fw_found_list[k].v = fw_blobs[k].v;

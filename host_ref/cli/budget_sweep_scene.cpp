@@ -21,12 +21,13 @@ constexpr double kDegPerRad = 180.0 / M_PI;
 // every two >= 32 levels apart in U or V, each box 11 levels wide (Table 1's are 10-20) around its bin's
 // centre, so a landmark's colour and its neighbours' never share a tracker bin. Table 1's six would put
 // ~43 landmarks in each class at N = 256: the recognizer (4 detections a class and frame, from the
-// first waiting landmark's prediction) then keeps re-finding tracked blobs and acquisition stalls at ~50.
+// first waiting landmark's prediction) kept re-finding tracked blobs and acquisition stalled at ~50
+// (measured before recognition set the blobs tracks follow aside, feature_shift_recognizer.hpp).
 std::vector<ColorBox> palette() {
   std::vector<std::array<int, 2>> bins;
   for (int u : {4, 6, 10, 12})
     for (int v : {4, 6, 10, 12})
-      if (u != 10 || v != 12) bins.push_back({u, v});  // (168, 200): measured, its landmarks are never recognized
+      if (u != 10 || v != 12) bins.push_back({u, v});  // (168, 200): its landmarks were never recognized (see above)
   for (const std::array<int, 2> b : {std::array<int, 2>{4, 8}, {12, 8}, {8, 4}, {8, 12}, {6, 8}, {10, 8}, {8, 6}, {8, 10}})
     bins.push_back(b);
   std::vector<ColorBox> boxes;

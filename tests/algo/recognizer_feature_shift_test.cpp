@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace omninav {
 namespace {
 
@@ -70,6 +72,31 @@ TEST(Recognizer, SearchAreaConfinesTheSearch) {
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NEAR(d[0].center.x(), 250.0, 0.5);
   EXPECT_TRUE(rec.detect(f, table1("red"), {160, 20}, cv::Rect(120, 0, 80, 40)).empty());
+}
+
+TEST(Recognizer, FollowedBlobsAreSetAsideSoAnUntrackedTwinIsFound) {
+  // Six red blobs round the search centre, all followed by trackers, and a seventh farther off:
+  // the nearer ones use up the detections of the class unless they are set aside first (issue 12,
+  // 256 landmarks: the twins of a colour re-found every frame, some landmarks never acquired).
+  std::vector<test::SceneDisc> discs;
+  std::vector<FollowedBlob> followed;
+  for (int k = 0; k < 6; ++k) {
+    const double a = k * M_PI / 3.0;
+    discs.push_back(test::red_disc(190.0 + 50.0 * std::cos(a), 110.0 + 50.0 * std::sin(a), 8.0));
+    followed.push_back({{discs.back().cx, discs.back().cy}, 30});
+  }
+  discs.push_back(test::red_disc(45.0, 200.0, 8.0));
+  const Frame f = test::render_scene(320, 240, discs, 5.0, 11);
+  const FeatureShiftRecognizer rec;
+  const cv::Rect whole(0, 0, 320, 240);
+  // Without them set aside, the class's detections all go to the followed blobs (the situation tested).
+  const std::vector<Detection> all = rec.detect(f, table1("red"), {190, 110}, whole);
+  ASSERT_EQ(static_cast<int>(all.size()), rec.config().max_detections_per_class);
+  for (const Detection& d : all) EXPECT_GT(std::hypot(d.center.x() - 45.0, d.center.y() - 200.0), 30.0);
+  const std::vector<Detection> rest = rec.detect(f, table1("red"), {190, 110}, whole, followed);
+  ASSERT_EQ(rest.size(), 1u);
+  EXPECT_NEAR(rest[0].center.x(), 45.0, 0.5);
+  EXPECT_NEAR(rest[0].center.y(), 200.0, 0.5);
 }
 
 TEST(Recognizer, CoveredBlobIsNotFound) {

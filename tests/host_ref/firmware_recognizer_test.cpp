@@ -8,6 +8,7 @@
 //   - centroid and moment sums in integers (the reference's double sums of integers);
 //   - Step 2's window doubling and the extent a track's window is fitted to (pal_turn_in_place's
 //     40 px discs: 16 -> 32 -> 64);
+//   - the blobs trackers follow, set aside before Step 1 (8-connected, as clutter is);
 //   - a search area with an odd left edge (a half UYVY pair first), as map-aided recognition has;
 //   - the shortcuts on a class map with no member left (landmark_sequence's colours not in view):
 //     no detection, as the reference, and a few hundred visits instead of a million.
@@ -19,12 +20,14 @@
 #include "host_ref/render/builtin_scenarios.hpp"
 #include "host_ref/render/render_sequence.hpp"
 #include "host_ref/sequence/frame_source.hpp"
+#include "tests/algo/tracker_scene.hpp"
 #include "tuning/window_size_rule.h"
 
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
@@ -80,18 +83,23 @@ const FeatureShiftRecognizer& reference() {
 alignas(FW_L2_BUFFER_ALIGN) uint8_t l2_buffer[FW_SEARCH_BYTES];
 
 // Every colour of the map on every frame, the area given: the firmware's detections are the
-// reference's. `l2_bytes` 0: the kernel reads the frame in place. Returns the detections compared.
-int expect_same_detections(const Clip& clip, const cv::Rect& area, uint32_t l2_bytes) {
+// reference's. `l2_bytes` 0: the kernel reads the frame in place. `followed`: blobs trackers follow,
+// set aside in both. Returns the detections compared.
+int expect_same_detections(const Clip& clip, const cv::Rect& area, uint32_t l2_bytes,
+                           const std::vector<FollowedBlob>& followed = {}) {
+  std::vector<fw_followed> fw_follow;
+  for (const FollowedBlob& b : followed) fw_follow.push_back({b.centre.x(), b.centre.y(), b.side});
   int compared = 0;
   for (const Frame& frame : clip.frames) {
     const hal_frame h = hal_view(frame);
     const Eigen::Vector2d centre(0.5 * (frame.width() - 1), 0.5 * (frame.height() - 1));
     for (const ColorBox& colour : clip.map.colors) {
-      const std::vector<Detection> want = reference().detect(frame, colour, centre, area);
+      const std::vector<Detection> want = reference().detect(frame, colour, centre, area, followed);
       fw_blob got[FW_RECOGNIZER_MAX_DETECTIONS];
       const fw_color_box box = fw_box(colour);
       const int n = fw_feature_shift_detect(&h, &box, TUNING_WINDOW_START_PX, TUNING_WINDOW_MAX_PX, centre.x(), centre.y(),
-                                            {area.x, area.y, area.width, area.height}, l2_bytes ? l2_buffer : nullptr,
+                                            {area.x, area.y, area.width, area.height}, fw_follow.data(),
+                                            static_cast<unsigned>(fw_follow.size()), l2_bytes ? l2_buffer : nullptr,
                                             l2_bytes, got);
       EXPECT_EQ(static_cast<size_t>(n), want.size()) << colour.name << " frame " << frame.index;
       if (static_cast<size_t>(n) != want.size()) continue;
@@ -126,6 +134,30 @@ TEST(FirmwareRecognizer, CountTableAfterSuppressionsGivesTheReferencesDetections
   EXPECT_GE(expect_same_detections(clip, kWhole, FW_SEARCH_BYTES), 6);
 }
 
+TEST(FirmwareRecognizer, FollowedBlobsAreSetAsideAsTheReferenceSetsThemAside) {
+  // Eight red discs round the image centre and one farther off; the eight are followed by trackers
+  // and so never detected again (issue 12: twins of a colour re-found every frame used up the
+  // class's detections). Both builds find the ninth alone, and the same first four when none is.
+  Clip clip;
+  clip.map.colors = table1_color_boxes();
+  std::vector<test::SceneDisc> discs;
+  std::vector<FollowedBlob> followed;
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * M_PI / 4.0;
+    discs.push_back(test::red_disc(359.5 + 90.0 * std::cos(a), 287.5 + 90.0 * std::sin(a), 8.0));
+    followed.push_back({{discs.back().cx, discs.back().cy}, TUNING_WINDOW_START_PX});
+  }
+  discs.push_back(test::red_disc(120.0, 480.0, 8.0));
+  clip.frames.push_back(test::render_scene(720, 576, discs, 5.0, 17));
+  EXPECT_EQ(expect_same_detections(clip, kWhole, FW_SEARCH_BYTES, followed), 1);
+  const std::vector<Detection> rest =
+      reference().detect(clip.frames[0], *clip.map.find_color("red"), {359.5, 287.5}, kWhole, followed);
+  ASSERT_EQ(rest.size(), 1u);
+  EXPECT_NEAR(rest[0].center.x(), 120.0, 0.5);
+  EXPECT_NEAR(rest[0].center.y(), 480.0, 0.5);
+  EXPECT_EQ(expect_same_detections(clip, kWhole, FW_SEARCH_BYTES), TUNING_RECOGNIZER_MAX_DETECTIONS_PER_CLASS);
+}
+
 TEST(FirmwareRecognizer, WindowDoublingAndExtentOfLargeBlobsAreTheReferences) {
   const Clip clip = render_clip("pal_turn_in_place", 3);
   EXPECT_GE(expect_same_detections(clip, kWhole, FW_SEARCH_BYTES), 9);
@@ -153,7 +185,7 @@ TEST(FirmwareRecognizer, AColourNotInViewEndsAtOnceWithNoDetection) {
   fw_blob got[FW_RECOGNIZER_MAX_DETECTIONS];
   const fw_color_box box = fw_box(*purple);
   EXPECT_EQ(fw_feature_shift_detect(&h, &box, TUNING_WINDOW_START_PX, TUNING_WINDOW_MAX_PX, 359.5, 287.5,
-                                    {0, 0, 720, 576}, l2_buffer, FW_SEARCH_BYTES, got),
+                                    {0, 0, 720, 576}, nullptr, 0, l2_buffer, FW_SEARCH_BYTES, got),
             0);
   // what the C visited besides the kernels: nothing (the whole search would be ~1 M positions)
   EXPECT_LT(hal_host_get_counters()->work_items[HAL_WORK_RECOGNITION], 1000u);
