@@ -103,6 +103,35 @@ TEST(MultiLandmarkTracker, PredictionsKeepIdentityAcrossARepeatedColour) {
   }
 }
 
+TEST(MultiLandmarkTracker, BlobsAlreadyTrackedDoNotStarveAWaitingLandmarkOfTheirColour) {
+  // Seven red landmarks: 3..7 in a cluster, 2 apart, and 1 (first in the map, so where the search
+  // starts) predicted amid the cluster but not in view. Recognition's detections of the class (4 a
+  // frame) must not all go to the cluster's blobs, already tracked: landmark 2 is found (issue 12,
+  // 256 landmarks: 15 never acquired).
+  const EquidistantFisheye camera = small_camera();
+  MultiLandmarkTracker tracker(map_of({{1, "red"}, {2, "red"}, {3, "red"}, {4, "red"}, {5, "red"}, {6, "red"}, {7, "red"}}),
+                               camera, {});
+  const std::vector<test::SceneDisc> cluster = {test::red_disc(200, 120, 7.0), test::red_disc(200, 80, 7.0),
+                                                test::red_disc(160, 120, 7.0), test::red_disc(200, 160, 7.0),
+                                                test::red_disc(160, 80, 7.0)};
+  const test::SceneDisc far = test::red_disc(90, 170, 7.0);
+  PosePrediction prediction;
+  prediction.pixels = {{1, {180.0, 100.0}}, {2, {far.cx, far.cy}}};
+  for (size_t i = 0; i < cluster.size(); ++i) prediction.pixels.push_back({static_cast<int>(i) + 3, {cluster[i].cx, cluster[i].cy}});
+  std::vector<test::SceneDisc> discs = cluster;
+  discs.push_back(far);
+  for (int k = 0; k < 6; ++k) {
+    const auto tracks = tracker.step(test::render_scene(kW, kH, discs, 5.0, 40 + static_cast<uint64_t>(k), k), &prediction);
+    if (k < 3) continue;  // the cluster takes two frames (4 detections a frame)
+    for (int id = 3; id <= 7; ++id) EXPECT_EQ(by_id(tracks, id).status, LandmarkTrack::tracking) << "frame " << k << " id " << id;
+    const LandmarkTrack& two = by_id(tracks, 2);
+    ASSERT_EQ(two.status, LandmarkTrack::tracking) << "frame " << k;
+    EXPECT_LT(std::hypot(two.center.x() - far.cx, two.center.y() - far.cy), 2.0) << k;
+    // it may hold a cluster blob on the first frame, before those are tracked; never afterwards
+    EXPECT_NE(by_id(tracks, 1).status, LandmarkTrack::tracking) << k;
+  }
+}
+
 TEST(MultiLandmarkTracker, LandmarkLeavingTheUsableAreaIsOutside) {
   const EquidistantFisheye camera = small_camera();
   MultiLandmarkTracker tracker(map_of({{1, "red"}}), camera, {});
