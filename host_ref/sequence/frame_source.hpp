@@ -9,7 +9,7 @@
 //   *.uyvy / *.yuyv / *.yuv / *.raw -> raw frames back to back; size from the options (required);
 //                                      .yuyv means YUYV, otherwise options.pixel_format (UYVY default)
 //   a single image file             -> a one-frame image sequence
-//   anything else                   -> cv::VideoCapture (BGR -> UYVY)
+//   anything else                   -> cv::VideoCapture through FFmpeg (BGR -> UYVY)
 // Problems (missing or unreadable file, wrong size, truncated last frame, odd width) are UserErrors
 // that name the file and the problem, raised as early as they can be seen (sizes at open time).
 #pragma once

@@ -10,9 +10,13 @@ namespace omninav {
 
 VideoFrameSource::VideoFrameSource(const std::string& path, const FrameSourceOptions& options) : path_(path) {
   if (!std::filesystem::is_regular_file(path)) throw UserError(path + ": no such file");
-  // FFmpeg first: it reads every common container, and trying the other backends on a file it
-  // rejects only adds noise on stderr.
-  if (!capture_.open(path, cv::CAP_FFMPEG) && !capture_.open(path, cv::CAP_ANY))
+  // FFmpeg only: it reads every common container, and one decoder on every machine gives the same
+  // frames, hence the same outputs, wherever omninav runs. OpenCV's CAP_ANY, once the fallback here,
+  // tries every backend on a file FFmpeg rejects, its gPhoto2 camera backend among them: that one
+  // scans the USB bus for cameras (gp_camera_autodetect) and leaks 22 542 bytes in libgphoto2 /
+  // libusb each time (LeakSanitizer, ./dev asan: CliContract and VideoFrameSource.NotAVideo), and
+  // the GStreamer backend logs to stderr.
+  if (!capture_.open(path, cv::CAP_FFMPEG))
     throw UserError(path + ": unreadable (not a video OpenCV can decode)");
   width_ = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
   height_ = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));

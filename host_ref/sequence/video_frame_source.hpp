@@ -1,4 +1,4 @@
-// Any video OpenCV's VideoCapture reads (AVI/MJPG, MP4, ...), decoded to BGR and converted to UYVY
+// Any video OpenCV's VideoCapture reads through FFmpeg (AVI/MJPG, MP4, ...), decoded to BGR and converted to UYVY
 // (BT.601 limited range, uyvy_convert.hpp).
 #pragma once
 
