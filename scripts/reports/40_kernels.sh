@@ -25,7 +25,7 @@ mkdir -p reports "$OUT"
 "$OMNINAV" vectors --check vectors --on iss --random 200 --seed 12 > "$OUT/vector_check_iss.txt" 2>&1 || true
 "$OMNINAV_BUILD/bin/bench_pipeline" --benchmark_min_time=2 --benchmark_repetitions=5 --benchmark_out="$OUT/pipeline.json" \
   --benchmark_out_format=json > /dev/null
-"$OMNINAV" render --scenario paper_path --out "$OUT/paper_path" --frames 100 --force > /dev/null
+"$OMNINAV" render --scenario paper_path --out "$OUT/paper_path" --force > /dev/null
 "$OMNINAV" budget --input "$OUT/paper_path" --window 30 --particles 100 --out "$OUT/budget_paper" --force > /dev/null 2>&1
 "$OMNINAV" budget --sweep --tracks 2,8,16,32,64,128,256 --sweep-particles 100 --frames 50 --out "$OUT/budget_sweep" --force > /dev/null 2>&1
 "$OMNINAV" render --scenario fast_motion --out "$OUT/fast_motion" --force > /dev/null
@@ -88,7 +88,7 @@ md = ["# C64x+ fixed-point kernels", "",
       f"| every kernel within 1.5x of its physical bound (per-landmark step, track start, recognizer) | <= 1.5 | worst {worst_ratio:.2f}" + (f"; over 1.5: {', '.join(over)}" if over else "") + f" | {verdict(worst_ratio <= 1.5)} |",
       f"| calibration: every TI figure within 10% | <= 10% | worst {worst_cal:.1f}% | {verdict(worst_cal <= 10.0)} |",
       f"| host pipeline (bench_pipeline, FMEPF 2 landmarks x 100 particles, one core) | >= 20 000 frames/s | median {fps:.0f} frames/s of 5 repetitions (range {fmepf_fps[0]:.0f} - {fmepf_fps[-1]:.0f}; {1e6 / fps:.1f} us CPU per frame); its PF peer in the same run {pf_fps[len(pf_fps) // 2]:.0f}, FMEPF / PF = {peer_ratio:.2f} | {verdict(fmepf_fps[0] >= 20000)} |",
-      f"| paper configuration steady latency (firmware in the loop: `omninav budget --input` rendered paper_path, 100 frames, --window 30, p99 over tracking frames) | <= 0.5 ms | {budget['paper']['steady_latency_ms']['p99']:.3f} ms (p50 {budget['paper']['steady_latency_ms']['p50']:.3f}, max {budget['paper']['steady_latency_ms']['max']:.3f}) | {verdict(budget['paper']['steady_latency_ms']['p99'] <= 0.5)} |",
+      f"| paper configuration steady latency (firmware in the loop: `omninav budget --input` the whole rendered paper_path (485 frames, as reports/frame_budget.md), --window 30, p99 over its tracking frames) | <= 0.5 ms | {budget['paper']['steady_latency_ms']['p99']:.3f} ms (p50 {budget['paper']['steady_latency_ms']['p50']:.3f}, max {budget['paper']['steady_latency_ms']['max']:.3f}) | {verdict(budget['paper']['steady_latency_ms']['p99'] <= 0.5)} |",
       f"| 256 landmarks x 100 particles at 25 frames/s (`omninav budget --sweep --tracks {','.join(map(str, budget['sweep']['config']['tracks']))}`: the firmware in the loop) | holds | "
       + (f"MEASURED on the 256-landmark scene: {sweep_256['tracks_acquired']} tracks acquired; every frame after acquisition p50 / p99 / max {sweep_256['ms']['p50']:.1f} / {sweep_256['ms']['p99']:.1f} / {sweep_256['ms']['max']:.1f} ms, less recognition (landmarks still waiting) {sweep_256['tracking_ms']['p50']:.1f} / {sweep_256['tracking_ms']['p99']:.1f} / {sweep_256['tracking_ms']['max']:.1f} ms, {sweep_256['frames_dropped_after']} dropped after acquisition, {sweep_256['frames_with_fewer_tracks_after']} frames with fewer tracks"
          if not sweep_256['estimate'] else f"{sweep_256['ms']:.1f} ms a frame (ESTIMATE from the fit; {sweep_256['note']})")
