@@ -114,7 +114,7 @@ namespace omninav::sc {
   X(localize_velocity_double_ops, 12.0, "ops", "count of fw_frame_loop.c localize() per frame with a fix: the heading to radians 1, the frames' count -> double 1, 3 differences, fw_ml_wrap 7 (finite test 3, 2 range tests, 2 turn tests)") \
   X(localize_velocity_double_divisions, 3.0, "ops", "count of fw_frame_loop.c localize() per frame with a fix: the velocity's 3 divisions by the frames (RTS __divd)") \
   X(rts_divf_cycles, 150.0, "cycles", "ASSUMPTION: a float division in the RTS, 3 float operations as __divd is ~3 double ones (no cycle count of TI's RTS or FastRTS divf found)") \
-  X(frame_loop_double_ops, 60.0, "ops", "count of fw_frame_loop.c per frame: usable() per track, implausible_jump, Q8 <-> double conversions") \
+  X(frame_loop_double_ops, 60.0, "ops", "count of fw_frame_loop.c per frame: usable() per track, Q8 <-> double conversions") \
   X(pose_encode_cycles, 800.0, "cycles", "count of pose_frame.c: 6 double -> fixed conversions in the RTS + CRC-16 over 28 bytes, 8 cycles a byte") \
   X(rts_float_op_cycles, 50.0, "cycles", "ASSUMPTION: a float op in the RTS (fw_model_from_hist's divisions: charged per bin by the kernel hook)") \
   X(pose_frame_bytes, 32.0, "B", "firmware/app/pose_frame.h: POSE_FRAME_BYTES")                      \

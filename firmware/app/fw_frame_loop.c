@@ -339,7 +339,7 @@ static int start_track(unsigned l, const hal_frame *frame, const fw_found *d) {
   s->noise_state = t->noise_state;
   s->noise_started = t->has_kernels;
   fw_tracker_used[k] = 1;
-  s->slot = (uint8_t)k;
+  s->slot = (uint16_t)k;
   s->seen = 1;
   s->frames_missing = 0;
   s->u = d->u;
