@@ -17,6 +17,7 @@ add_library(omninav_fuzz_readers STATIC
   ${root}/host_ref/eval/csv_table.cpp
   ${root}/host_ref/render/scenario_file.cpp ${root}/host_ref/render/scenario.cpp
   ${root}/host_ref/render/builtin_scenarios.cpp ${root}/host_ref/render/calibration_scenarios.cpp ${root}/host_ref/render/trajectory.cpp
+  ${root}/host_ref/render/track_ring_scenario.cpp
   ${root}/host_ref/sequence/raw_frame_source.cpp ${root}/host_ref/sequence/uyvy_convert.cpp
   ${root}/host_ref/sequence/frame_source.cpp ${root}/host_ref/sequence/video_frame_source.cpp
   ${root}/host_ref/sequence/image_sequence_source.cpp ${root}/host_ref/sequence/sequence_folder.cpp

@@ -4,9 +4,9 @@
 #include "c64x_iss/elf_image.hpp"
 #include "firmware/app/fw_limits.h"
 #include "firmware/app/fw_track_pages.h"
-#include "host_ref/cli/budget_sweep_scene.hpp"
 #include "host_ref/common/user_error.hpp"
 #include "host_ref/render/render_sequence.hpp"
+#include "host_ref/render/track_ring_scenario.hpp"
 #include "host_ref/sequence/truth_files.hpp"
 #include "firmware/app/pose_frame.h"
 
@@ -316,9 +316,9 @@ void check_sweep_request(const SweepRequest& request) {
     if (n < 2 || n > FW_MAX_TRACKS)
       throw UserError("--tracks " + std::to_string(n) + ": the firmware tracks 2 to " + std::to_string(FW_MAX_TRACKS) +
                       " landmarks at once (a pose needs a pair)");
-  if (request.frames < static_cast<unsigned>(kSweepRevealFrames) + 4)
-    throw UserError("--frames: the sweep needs at least " + std::to_string(kSweepRevealFrames + 4) +
-                    " frames per point (its scene shows all landmarks from frame " + std::to_string(kSweepRevealFrames) + ")");
+  if (request.frames < static_cast<unsigned>(render::kSweepRevealFrames) + 4)
+    throw UserError("--frames: the sweep needs at least " + std::to_string(render::kSweepRevealFrames + 4) +
+                    " frames per point (its scene shows all landmarks from frame " + std::to_string(render::kSweepRevealFrames) + ")");
   if (std::set<unsigned>(request.tracks.begin(), request.tracks.end()).size() < 2)
     throw UserError("--tracks: the fit needs at least two different track counts");
   if (request.particles.empty()) throw UserError("--sweep-particles: give at least one particle count");
@@ -339,7 +339,7 @@ nlohmann::json run_budget_sweep(const SweepRequest& request, const std::string& 
     const fs::path scene = fs::path(scratch) / ("ring_" + std::to_string(tracks));
     render::RenderOptions options;
     options.force = true;
-    const render::Scenario scenario = track_ring_scenario(tracks, request.frames);
+    const render::Scenario scenario = render::track_ring_scenario(tracks, request.frames);
     render::render_sequence(scenario, scene.string(), options);
     for (unsigned particles : request.particles) {
       const fs::path out = fs::path(scratch) / ("t" + std::to_string(tracks) + "_p" + std::to_string(particles));
@@ -350,7 +350,7 @@ nlohmann::json run_budget_sweep(const SweepRequest& request, const std::string& 
       int first_acquired = -1;
       points.push_back(point_summary(budget, tracks, particles, cpu_mhz, cycles, first_acquired));
       points.back()["poses"] = pose_check(out / "uart.bin", scene, first_acquired);
-      const double twins = sweep_scene_min_twin_distance_px(scenario);  // infinite: no two share a colour
+      const double twins = render::sweep_scene_min_twin_distance_px(scenario);  // infinite: no two share a colour
       points.back()["min_twin_distance_px"] = std::isfinite(twins) ? nlohmann::json(twins) : nlohmann::json(nullptr);
       // The point's median steady frame: a window refit or a re-initialised tracker makes single frames
       // cost up to ~3x the median, which would otherwise pull the fit.
@@ -377,9 +377,9 @@ nlohmann::json run_budget_sweep(const SweepRequest& request, const std::string& 
   const nlohmann::json memory = memory_figures();
   return {{"config",
            {{"mode", "firmware sweep"},
-            {"scene", "track_ring_N (host_ref/cli/budget_sweep_scene.hpp): N landmarks in view on six rings 14-64 deg off "
+            {"scene", "track_ring_N (host_ref/render/track_ring_scenario.hpp): N landmarks in view on six rings 14-64 deg off "
                       "axis, each imaging ~14 px, the vehicle turning in place at 10 deg/s; only landmarks 1 and 2 show "
-                      "in the first " + std::to_string(kSweepRevealFrames) + " frames (identity: the first fix predicts the others)"},
+                      "in the first " + std::to_string(render::kSweepRevealFrames) + " frames (identity: the first fix predicts the others)"},
             {"tracks", request.tracks},
             {"particles", request.particles},
             {"frames", request.frames},

@@ -1,6 +1,6 @@
 // `omninav budget --sweep`: what the FIRMWARE costs per track. For each track count N it renders a
 // scene with N landmarks in view (six rings around the zenith, each landmark ~14 px, the vehicle
-// turning slowly in place under them: budget_sweep_scene.hpp), runs the firmware in the DM6437 model
+// turning slowly in place under them: host_ref/render/track_ring_scenario.hpp), runs the firmware in the DM6437 model
 // on it at each particle count (the same firmware-in-the-loop run as `budget --input`), takes the
 // steady frames (every one of the N tracks updated, no recognition, no tracker reseeding), and fits
 // each point's median work cycles (kernels, other code and stalls: budget_sweep.cpp, work_cycles) to

@@ -2,6 +2,7 @@
 
 #include "host_ref/io/camera_file.hpp"
 #include "host_ref/render/calibration_scenarios.hpp"
+#include "host_ref/render/track_ring_scenario.hpp"
 
 #include <array>
 #include <cmath>
@@ -261,7 +262,8 @@ const std::map<std::string, std::function<Scenario()>>& registry() {
       {"paper_table2", paper_table2}, {"paper_path", paper_path},     {"fast_motion", fast_motion},
       {"occlusion_chaff", occlusion_chaff}, {"illumination", illumination}, {"distractors", distractors},
       {"landmark_sequence", landmark_sequence}, {"pal_turn_in_place", pal_turn_in_place}, {"pal_drive", pal_drive},
-      {"size_sweep", size_sweep}, {"calibration_drive", calibration_drive}};
+      {"size_sweep", size_sweep}, {"calibration_drive", calibration_drive},
+      {"track_ring_32", [] { return track_ring_scenario(32, 40); }}};
   return scenarios;
 }
 

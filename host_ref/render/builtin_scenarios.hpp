@@ -7,6 +7,7 @@
 //   distractors        ceiling lights and similar-coloured patches beside the landmarks
 //   landmark_sequence  5 beacon pairs along an 18 m corridor, colours reused (Fig. 16)
 //   calibration_drive  a drive with a wrong nominal camera (calibration_scenarios.hpp)
+//   track_ring_32      32 landmarks in view, turning in place (the budget sweep's scene, track_ring_scenario.hpp)
 #pragma once
 
 #include "host_ref/render/scenario.hpp"

@@ -1,9 +1,12 @@
-// The scene `omninav budget --sweep` budgets the firmware on: N landmarks in view at once.
+// The scene `omninav budget --sweep` budgets the firmware on: N landmarks in view at once. Its
+// 32-landmark form is also the built-in scenario track_ring_32 (40 frames): the one built-in with
+// more landmarks in view than the firmware's fix takes (FW_MAX_LANDMARKS, 16), where the engines can
+// be compared on how a fix picks among the tracks.
 #pragma once
 
 #include "host_ref/render/scenario.hpp"
 
-namespace omninav::cli {
+namespace omninav::render {
 
 // The off-axis angles of its rings and the apparent side every landmark is sized to.
 inline constexpr double kSweepRingOmegaDeg[] = {14.0, 24.0, 34.0, 44.0, 54.0, 64.0};
@@ -19,7 +22,7 @@ inline constexpr int kSweepRevealFrames = 2;
 // rings 32 px apart). Each is a rectangle sized so that it images ~kSweepLandmarkPx a side: across
 // the ring from its azimuth span, along the radius from the equidistant projection's radial scale
 // (k / cos^2 omega per metre of the landmark at height h: a disc would image ever flatter off axis).
-// Colours: 23 classes, one per UV histogram bin away from grey (budget_sweep_scene.cpp, palette),
+// Colours: 23 classes, one per UV histogram bin away from grey (track_ring_scenario.cpp, palette),
 // each landmark taking the one whose nearest landmark of that colour is farthest in the image (greedy
 // in map order).
 // Identity: without a fix the firmware cannot tell same-coloured landmarks apart, so for the first
@@ -27,9 +30,9 @@ inline constexpr int kSweepRevealFrames = 2;
 // first pair) show; the first fix from them predicts the others, which recognition then starts
 // map-aided. Pairs: (1, 2), then neighbours of different colour in map order, up to the firmware's
 // FW_MAX_PAIRS.
-render::Scenario track_ring_scenario(unsigned tracks, unsigned frames);
+Scenario track_ring_scenario(unsigned tracks, unsigned frames);
 
 // The smallest image distance between two landmarks of one colour in the scene's first frame, px.
-double sweep_scene_min_twin_distance_px(const render::Scenario& scene);
+double sweep_scene_min_twin_distance_px(const Scenario& scene);
 
-}  // namespace omninav::cli
+}  // namespace omninav::render

@@ -1,4 +1,4 @@
-#include "host_ref/cli/budget_sweep_scene.hpp"
+#include "host_ref/render/track_ring_scenario.hpp"
 
 #include "firmware/app/fw_limits.h"
 #include "host_ref/render/builtin_scenarios.hpp"
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace omninav::cli {
+namespace omninav::render {
 namespace {
 
 constexpr double kHeight = 2.56, kTurnDegPerS = 10.0;
@@ -85,8 +85,8 @@ std::array<double, 2> pixel(const Spot& s, double k) {
 
 }  // namespace
 
-render::Scenario track_ring_scenario(unsigned tracks, unsigned frames) {
-  render::Scenario s = *render::builtin_scenario("paper_path");
+Scenario track_ring_scenario(unsigned tracks, unsigned frames) {
+  Scenario s = *builtin_scenario("paper_path");
   s.name = "track_ring_" + std::to_string(tracks);
   s.description = std::to_string(tracks) + " landmarks in view on six rings 14-64 deg off axis, ~" +
                   std::to_string(static_cast<int>(kSweepLandmarkPx)) +
@@ -119,11 +119,11 @@ render::Scenario track_ring_scenario(unsigned tracks, unsigned frames) {
     }
     placed.push_back(p);
     colour_of.push_back(best);
-    render::SceneLandmark l;
+    SceneLandmark l;
     l.id = static_cast<int>(j + 1);
     l.color = s.colors[best].name;
     l.shape.centre = {ring * std::cos(at[j].azimuth), ring * std::sin(at[j].azimuth), kHeight};
-    l.shape.shape = render::Shape::Square;
+    l.shape.shape = Shape::Square;
     // Across the ring: the azimuth span (k omega px of radius per radian of azimuth).
     l.shape.size_m = kSweepLandmarkPx * ring / (k * at[j].omega_deg);
     // Along the radius: d omega = dR cos^2(omega) / h, k px per degree.
@@ -131,7 +131,7 @@ render::Scenario track_ring_scenario(unsigned tracks, unsigned frames) {
     l.shape.angle_deg = at[j].azimuth * kDegPerRad;
     s.landmarks.push_back(l);
     if (j >= 2) {  // covered at first: a black cover just below it, larger by a quarter
-      render::Occluder o;
+      Occluder o;
       o.shape = l.shape;
       o.shape.size_m *= 1.25;
       o.shape.length_m *= 1.25;
@@ -146,7 +146,7 @@ render::Scenario track_ring_scenario(unsigned tracks, unsigned frames) {
   for (size_t j = 2; j + 1 < at.size() && s.pairs.size() < FW_MAX_PAIRS; ++j)
     if (colour_of[j] != colour_of[j + 1]) s.pairs.emplace_back(static_cast<int>(j + 1), static_cast<int>(j + 2));
   const double seconds = frames / s.fps;
-  render::Waypoint start, end;
+  Waypoint start, end;
   start.speed_m_s = end.speed_m_s = 0.0;
   start.turn_rate_deg_s = end.turn_rate_deg_s = kTurnDegPerS;
   end.theta_deg = kTurnDegPerS * seconds;
@@ -156,13 +156,13 @@ render::Scenario track_ring_scenario(unsigned tracks, unsigned frames) {
   return s;
 }
 
-double sweep_scene_min_twin_distance_px(const render::Scenario& scene) {
+double sweep_scene_min_twin_distance_px(const Scenario& scene) {
   const double k = scene.camera.k_px_per_deg, h = kHeight - scene.camera.lens_height_m;
   double nearest = std::numeric_limits<double>::infinity();
   for (size_t a = 0; a < scene.landmarks.size(); ++a)
     for (size_t b = a + 1; b < scene.landmarks.size(); ++b) {
       if (scene.landmarks[a].color != scene.landmarks[b].color) continue;
-      const auto px = [&](const render::SceneLandmark& l) {
+      const auto px = [&](const SceneLandmark& l) {
         const double ring = std::hypot(l.shape.centre.x(), l.shape.centre.y());
         const double r = k * std::atan2(ring, h) * kDegPerRad, az = std::atan2(l.shape.centre.y(), l.shape.centre.x());
         return std::array<double, 2>{r * std::cos(az), r * std::sin(az)};
@@ -173,4 +173,4 @@ double sweep_scene_min_twin_distance_px(const render::Scenario& scene) {
   return nearest;
 }
 
-}  // namespace omninav::cli
+}  // namespace omninav::render
