@@ -70,5 +70,17 @@
 #define TUNING_PREDICTION_MAX_AGE 50     /* frames a fix (extrapolated) predicts landmark pixels */
 #define TUNING_PREDICTION_GATE_PX 40.0   /* a track farther than this from its prediction is not used */
 #define TUNING_MAX_RESIDUAL_PX 5.0       /* a fix with a larger reprojection RMS drops its worst landmark */
+#define TUNING_MAX_FIX_LANDMARKS 16      /* landmarks one ML fix takes: with more tracked (past the
+                                            prediction gate) this many, spread evenly over them in map
+                                            order, the i-th of m being number floor(i n / m) of the n -
+                                            in the reference (navigator.cpp) and the firmware
+                                            (fw_frame_loop.c) alike. Why a limit: the firmware's ML
+                                            (fw_ml.c sizes its arrays by it) costs ~31 k cycles a landmark
+                                            (DM6437 model on track_ring_32: 0.50 M a frame with 16, 0.06 M
+                                            with 2; its consistency guard refits n times per drop). Why
+                                            spread: 16 across the whole view already bound the fix's
+                                            covariance well (track_ring_32: sigma x 3.6 mm, heading
+                                            0.091 deg; all 32: 2.5 mm, 0.065 deg). Every paper
+                                            configuration tracks fewer. */
 
 #endif

@@ -529,9 +529,10 @@ static int within_prediction_gate(unsigned l) {
 
 /* The fix's observations: every tracked landmark its prediction does not reject (every tracked one
  * when it rejects all but one: then the prediction is stale). With more than FW_MAX_LANDMARKS of
- * them (fw_ml.c's arrays; each costs the ML ~0.1 M cycles), that many spread evenly over them in
- * map order: the i-th of m taken is number floor(i n / m) of the n. Up to FW_MAX_LANDMARKS tracked
- * (every configuration of the paper) that is all of them, in map order, as before. */
+ * them (TUNING_MAX_FIX_LANDMARKS: fw_ml.c's arrays), that many spread evenly over them in map order:
+ * the i-th of m taken is number floor(i n / m) of the n - the reference's rule (navigator.cpp,
+ * observations_for). Up to FW_MAX_LANDMARKS tracked (every configuration of the paper) that is all
+ * of them, in map order. */
 static void localize(const hal_frame *frame) {
   static fw_observation gated[FW_MAX_LANDMARKS]; /* off the stack */
   static uint8_t in_gate[FW_MAP_MAX_LANDMARKS];

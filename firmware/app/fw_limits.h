@@ -9,6 +9,8 @@
 #ifndef OMNINAV_FIRMWARE_FW_LIMITS_H
 #define OMNINAV_FIRMWARE_FW_LIMITS_H
 
+#include "tuning/omninav_tuning.h"
+
 /* Frames (PAL from the VPFE, docs/dm6437_facts.md): UYVY, 2 bytes per pixel. */
 #define FW_FRAME_MAX_W 720
 #define FW_FRAME_MAX_H 576
@@ -19,8 +21,9 @@
 #define FW_MAX_TRACKS 256        /* landmarks tracked at once: one tracker each, ~3.7 KB of state; the
                                     first 4 stay in L2, the others live in DDR2 and are paged into L2
                                     by EDMA for their updates (fw_track_pages.h) */
-#define FW_MAX_LANDMARKS 16      /* landmarks one ML fix uses (fw_ml.c sizes its arrays by it): with more
-                                    tracked the frame loop picks this many, spread over them */
+#define FW_MAX_LANDMARKS TUNING_MAX_FIX_LANDMARKS /* landmarks one ML fix uses (fw_ml.c sizes its
+                                    arrays by it): the reference's limit, and its rule for picking
+                                    them when more are tracked (tuning/omninav_tuning.h) */
 #define FW_MAX_PAIRS 16          /* landmark pairs in travel order (paper Fig. 16) */
 #define FW_MAX_COLORS 32         /* colour classes (paper Table 1 has 6; the 256-landmark sweep scene 23) */
 #define FW_MAX_PARTICLES 128     /* per track; the paper uses 100 */

@@ -5,6 +5,20 @@
 #include <set>
 
 namespace omninav {
+namespace {
+
+// At most m of the observations, spread evenly over them in their order: the i-th of the m taken is
+// number floor(i n / m) of the n (m < 1: all). The firmware's rule (fw_frame_loop.c, localize).
+std::vector<PixelObservation> spread_evenly(std::vector<PixelObservation> observations, int m) {
+  const std::size_t n = observations.size();
+  if (m < 1 || n <= static_cast<std::size_t>(m)) return observations;
+  std::vector<PixelObservation> taken;
+  taken.reserve(static_cast<std::size_t>(m));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(m); ++i) taken.push_back(observations[i * n / static_cast<std::size_t>(m)]);
+  return taken;
+}
+
+}  // namespace
 
 Navigator::Navigator(const CameraModel& camera, const LandmarkMap& map, NavigatorConfig config)
     : camera_(camera), map_(map), config_(std::move(config)), tracker_(map, camera, config_.tracking), pairs_(map.pairs) {}
@@ -38,7 +52,8 @@ std::vector<PixelObservation> Navigator::observations_for(const NavigatorStep& s
     if (!p || (*p - track.center).norm() <= config_.prediction_gate_px) gated.push_back(all.back());
   }
   // If the prediction rejects all but one, it is the prediction that is stale: use every track.
-  return gated.size() >= 2 ? gated : all;
+  // step.tracks is in map order (MultiLandmarkTracker::step), so the spread is the firmware's.
+  return spread_evenly(gated.size() >= 2 ? std::move(gated) : std::move(all), config_.max_fix_landmarks);
 }
 
 PoseFix Navigator::localize_consistent(std::vector<PixelObservation> observations) const {

@@ -6,7 +6,10 @@
 // Localization: with `ml` (the default) every usable landmark enters the maximum-likelihood fit,
 // so a second pair in view only adds information; with `closed` or `paper` (two-landmark closed
 // forms, paper Eqs. 10-13) only the chosen pair is used, as in the paper. Without a map pair list,
-// the pair is "any two usable landmarks" and ml uses them all.
+// the pair is "any two usable landmarks" and ml uses them all. With more than max_fix_landmarks
+// (TUNING_MAX_FIX_LANDMARKS, 16) past the prediction gate, that many spread evenly over them in map
+// order: the i-th of m is number floor(i n / m) of the n - the firmware's rule (fw_frame_loop.c),
+// whose ML holds no more.
 //
 // Guarding identity (colours repeat along a corridor, Fig. 16): the last fix, extrapolated at the
 // velocity of the last two fixes, predicts every landmark's pixel; the tracker uses it to name new
@@ -44,6 +47,7 @@ struct NavigatorConfig {
   int prediction_max_age = TUNING_PREDICTION_MAX_AGE;     // frames a fix (extrapolated at its velocity) predicts landmark pixels
   double prediction_gate_px = TUNING_PREDICTION_GATE_PX;  // a track farther than this from its predicted pixel is not used
   double max_residual_px = TUNING_MAX_RESIDUAL_PX;    // a fix whose reprojection residual RMS exceeds this drops its worst landmark
+  int max_fix_landmarks = TUNING_MAX_FIX_LANDMARKS;  // at most this many enter a fix, spread over the gated tracks (< 1: all)
 };
 
 struct NavigatorStep {
