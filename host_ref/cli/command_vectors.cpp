@@ -43,11 +43,16 @@ void add_vectors(CLI::App& app) {
     o->check = check->count() > 0;
     if (o->on == "iss") {
       if (!o->check || o->check_dir.empty()) throw UserError("vectors: --on iss needs --check DIR");
+      // The status goes up through main (CLI::RuntimeError), not std::exit: main's objects are
+      // then destroyed, and LeakSanitizer (./dev asan, use_stacks=0) does not see them as leaks.
+      int status = 0;
       try {
-        std::exit(c64x::vector_check_on_iss(o->check_dir, o->random, o->seed, std::cout));
+        status = c64x::vector_check_on_iss(o->check_dir, o->random, o->seed, std::cout);
       } catch (const std::invalid_argument& e) {
         throw UserError(e.what());
       }
+      if (status != 0) throw CLI::RuntimeError(status);
+      return;
     }
     if (!o->check && o->out.empty()) throw UserError("vectors: --out DIR is required (or --check DIR)");
     if (o->check && o->check_dir.empty() && o->out.empty()) throw UserError("vectors: --check needs a folder (--check DIR or --out DIR)");
@@ -59,7 +64,7 @@ void add_vectors(CLI::App& app) {
       const std::string against = o->check_dir.empty() ? o->out : o->check_dir;
       if (const auto difference = vectors::check_vector_set(against)) {
         std::cerr << "omninav: vectors differ: " << *difference << "\n";
-        std::exit(1);
+        throw CLI::RuntimeError(1);
       }
       std::cout << "vectors: " << against << " regenerates byte for byte\n";
       return;
