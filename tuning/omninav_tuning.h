@@ -64,6 +64,17 @@
 #define TUNING_RECOGNIZER_MAX_DETECTIONS_PER_CLASS 4
 #define TUNING_RECOGNIZER_MAX_REJECTIONS 8
 #define TUNING_RECOGNIZER_BOX_TOLERANCE 0             /* levels added on each side of a class box */
+/* Recognition's share of a frame, so that acquiring many landmarks at once never overruns the
+ * 40 ms of a PAL frame (issue 12): each frame the waiting colours are searched in turn (from the one
+ * the last frame stopped at) while their search areas fit in TUNING_RECOGNITION_BUDGET_PX pixels
+ * less TUNING_RECOGNITION_PX_PER_TRACK per track held; at least one colour a frame. The figures are
+ * the DM6437's (omninav budget, firmware in the model): recognition ~9 cycles per pixel searched
+ * (class map, box counts and their DDR2 traffic), a tracked landmark ~64 000 cycles (100 particles)
+ * ~ 7 000 pixels; a 40 ms frame is 23.76 M cycles ~ 2.6 M pixels. Five 720 x 576 frames leave room
+ * for the tracks' first frames (their search margin). At up to ~16 tracks every colour of a map of
+ * <= 4 colours is searched each frame, as before the budget. */
+#define TUNING_RECOGNITION_BUDGET_PX 1244160L         /* 3 x 720 x 576 */
+#define TUNING_RECOGNITION_PX_PER_TRACK 8192L
 
 /* ---- Navigator: identity guard and localization (host_ref/navigator/navigator.hpp) ----------- */
 #define TUNING_PIXEL_SIGMA 1.0           /* pixel noise assumed for the pose covariance */

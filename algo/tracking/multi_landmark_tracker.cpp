@@ -226,6 +226,15 @@ void MultiLandmarkTracker::recognize_missing(const Frame& frame, const PosePredi
     if (p && s->track.status == LandmarkTrack::outside) s->track.status = LandmarkTrack::not_found;
     if (std::find(colours.begin(), colours.end(), s->track.color) == colours.end()) colours.push_back(s->track.color);
   }
+  // Recognition's share of the frame (tuning/omninav_tuning.h, TUNING_RECOGNITION_BUDGET_PX): the
+  // colours are searched in turn, beginning with the one the last frame's budget stopped at, until
+  // the next one's search area would overdraw what the tracks leave; at least one a frame.
+  const auto resume = std::find(colours.begin(), colours.end(), resume_colour_);
+  if (resume != colours.end()) std::rotate(colours.begin(), resume, colours.end());
+  resume_colour_.clear();
+  long budget_left = config_.recognition_budget_px;
+  for (const auto& s : slots_) budget_left -= s->has_track ? config_.recognition_px_per_track : 0;
+  bool searched_any = false;
   for (const std::string& colour : colours) {
     std::vector<Slot*> waiting, tracked;
     for (auto& s : slots_) {
@@ -257,6 +266,13 @@ void MultiLandmarkTracker::recognize_missing(const Frame& frame, const PosePredi
     std::vector<FollowedBlob> followed;
     for (const Slot* t : tracked) followed.push_back({t->track.center, span(*t)});
     if (!all_predicted) area = cv::Rect(0, 0, frame.width(), frame.height());
+    const long pixels = static_cast<long>((area & cv::Rect(0, 0, frame.width(), frame.height())).area());
+    if (searched_any && pixels > budget_left) {
+      resume_colour_ = colour;  // this colour and those after it wait for the next frame
+      break;
+    }
+    budget_left -= pixels;
+    searched_any = true;
     std::vector<Detection> found = recognizer_.detect(frame, waiting.front()->color, centre, area, followed);
     found.erase(std::remove_if(found.begin(), found.end(),
                                [&](const Detection& d) {

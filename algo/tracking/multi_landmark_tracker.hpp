@@ -75,6 +75,9 @@ struct MultiLandmarkTrackerConfig {
                                        // tracker's own estimate
   double chroma_delay_px = 0.0;         // the camera's colour lag (equidistant_fisheye.hpp): tracks are
                                        // reported, and predictions taken, in the geometric image
+  long recognition_budget_px = TUNING_RECOGNITION_BUDGET_PX;       // a frame's recognition: search-area pixels,
+  long recognition_px_per_track = TUNING_RECOGNITION_PX_PER_TRACK;  //   less this much per track held
+                                       //   (budget LONG_MAX: every colour every frame)
   RecognizerConfig recognizer;
 };
 
@@ -115,6 +118,7 @@ class MultiLandmarkTracker {
   std::vector<ColorBox> colors_;
   FeatureShiftRecognizer recognizer_;
   std::vector<std::unique_ptr<Slot>> slots_;
+  std::string resume_colour_;  // the colour the last frame's recognition budget stopped at ("" none)
 };
 
 }  // namespace omninav

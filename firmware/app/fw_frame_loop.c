@@ -61,6 +61,8 @@ static uint32_t fw_last_fix_frame;
 /* The pair in use (pair_selector.cpp): FW_NO_PAIR or an index. */
 static unsigned fw_pair, fw_last_held;
 static int fw_handed_over;
+/* The colour the last frame's recognition budget stopped at, FW_MAX_COLORS for none. */
+static unsigned fw_resume_colour = FW_MAX_COLORS;
 
 int fw_init(const fw_site *site) {
   int problem = fw_site_check(site);
@@ -79,6 +81,7 @@ int fw_init(const fw_site *site) {
   memset(&fw_velocity, 0, sizeof fw_velocity);
   fw_pair = fw_last_held = FW_NO_PAIR;
   fw_handed_over = 0;
+  fw_resume_colour = FW_MAX_COLORS;
   fw_ready = problem == FW_SITE_OK && site->pair_count > 0;
   if (problem == FW_SITE_OK && site->pair_count == 0) problem = FW_SITE_BAD_PAIR;
   if (fw_ready) fw_config = *site;
@@ -350,7 +353,10 @@ static int start_track(unsigned l, const hal_frame *frame, const fw_found *d) {
   return 1;
 }
 
-static void recognize_colour(const hal_frame *frame, unsigned colour) {
+/* Searches one colour unless its area overdraws *budget_left (tuning/omninav_tuning.h,
+ * TUNING_RECOGNITION_BUDGET_PX) and an earlier colour was searched this frame: 1 searched, 0 not
+ * (the budget stops here), -1 no landmark of it waits. */
+static int recognize_colour(const hal_frame *frame, unsigned colour, long *budget_left, int searched_any) {
   unsigned l, k, n, waiting = 0, all_predicted = 1, first = FW_MAP_MAX_LANDMARKS, followed = 0;
   fw_rect area;
   double cu = fw_config.camera.cx, cv = fw_config.camera.cy;
@@ -362,7 +368,7 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
     if (first == FW_MAP_MAX_LANDMARKS) first = l;
     if (!predicted(l)) all_predicted = 0;
   }
-  if (waiting == 0) return;
+  if (waiting == 0) return -1;
   if (all_predicted) { /* only the waiting landmarks' gates need searching (Fig. 9: map-aided) */
     for (l = 0; l < fw_config.landmark_count; ++l) {
       fw_rect gate;
@@ -390,6 +396,14 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
   } else {
     area.w = frame->width;
     area.h = frame->height;
+  }
+  { /* the search area within the frame (cv::Rect & in the reference) */
+    const long x0 = area.x > 0 ? area.x : 0, y0 = area.y > 0 ? area.y : 0;
+    const long x1 = area.x + area.w < (int)frame->width ? area.x + area.w : (long)frame->width;
+    const long y1 = area.y + area.h < (int)frame->height ? area.y + area.h : (long)frame->height;
+    const long pixels = x1 > x0 && y1 > y0 ? (x1 - x0) * (y1 - y0) : 0;
+    if (searched_any && pixels > *budget_left) return 0;
+    *budget_left -= pixels;
   }
   /* the blobs this colour's tracks follow are set aside, so the detections go to waiting ones */
   for (l = 0; l < fw_config.landmark_count; ++l) {
@@ -472,15 +486,20 @@ static void recognize_colour(const hal_frame *frame, unsigned colour) {
     if (!s->seen) s->status = FW_TRACK_NOT_FOUND;
     else if (s->status == FW_TRACK_OCCLUDED && s->frames_missing > TUNING_OCCLUDED_FRAMES) s->status = FW_TRACK_LOST;
   }
+  return 1;
 }
 
 static void recognize_missing(const hal_frame *frame) {
-  unsigned order[FW_MAX_COLORS], colours = 0, l, c;
-  int want[FW_MAX_COLORS];
+  unsigned order[FW_MAX_COLORS], colours = 0, l, c, start = 0;
+  int want[FW_MAX_COLORS], searched_any = 0;
+  long budget_left = TUNING_RECOGNITION_BUDGET_PX;
   memset(want, 0, sizeof want);
   for (l = 0; l < fw_config.landmark_count; ++l) {
     fw_landmark_state *s = &fw_states[l];
-    if (has_track(l)) continue;
+    if (has_track(l)) {
+      budget_left -= TUNING_RECOGNITION_PX_PER_TRACK;
+      continue;
+    }
     ++s->frames_missing;
     if (fw_predicted.any && (!predicted(l) || !fw_ml_usable_pixel(&fw_config.camera, fw_predicted.u[l], fw_predicted.v[l]))) {
       s->status = FW_TRACK_OUTSIDE; /* the map says it is out of the usable area */
@@ -490,8 +509,20 @@ static void recognize_missing(const hal_frame *frame) {
     if (!want[fw_config.landmarks[l].color]) order[colours++] = fw_config.landmarks[l].color;
     want[fw_config.landmarks[l].color] = 1;
   }
-  /* colours in the order their first waiting landmark appears in the map, as the reference */
-  for (c = 0; c < colours; ++c) recognize_colour(frame, order[c]);
+  /* colours in the order their first waiting landmark appears in the map, as the reference, from
+   * the one the last frame's budget stopped at (std::rotate there) */
+  for (c = 0; c < colours; ++c)
+    if (order[c] == fw_resume_colour) start = c;
+  fw_resume_colour = FW_MAX_COLORS;
+  for (c = 0; c < colours; ++c) {
+    const unsigned colour = order[(start + c) % colours];
+    const int searched = recognize_colour(frame, colour, &budget_left, searched_any);
+    if (searched == 0) {
+      fw_resume_colour = colour; /* it and those after it wait for the next frame */
+      break;
+    }
+    searched_any |= searched > 0;
+  }
 }
 
 /* ---- the pair in use (pair_selector.cpp) and the fix (navigator.cpp) --------------------------- */
