@@ -153,8 +153,14 @@ TEST_F(BudgetCli, SweepFitsWhatTheFirmwareCostsPerTrack) {
   // tracks: 194 k, 711 k, 1481 k cycles) since fw_ml.c runs in float (ab89490): its per-landmark work
   // fell more than its per-pair tests (n (n - 1) / 2 of 12 double ops: 115 k cycles of 1481 k at 16) and the
   // iterations' count, so the curvature shows (a fit, not a model: over 2..128 tracks it is off by
-  // up to 115% at 2, the ML fix's cost stops growing at 16 landmarks).
-  EXPECT_LT(fit["max_residual_pct"].get<double>(), 8.0);
+  // up to 115% at 2, the ML fix's cost stops growing at 16 landmarks). Since recognition has a share
+  // of each frame (TUNING_RECOGNITION_BUDGET_PX: 8 and 16 tracks acquire their colours over two
+  // frames, not one), which frames are steady moves, and a short clip's median steady frame at 8
+  // tracks swings between ~650 k and ~735 k (window refits): measured with --frames 8, 10, 12, 16
+  // the worst residual is 15.0%, 17.7%, 2.3%, 7.4% while the per-track cost stays 83-93 k. So the
+  // bound only catches a cost that is no longer linear in the tracks; the per-track bounds above
+  // hold the figure itself.
+  EXPECT_LT(fit["max_residual_pct"].get<double>(), 25.0);
   ASSERT_EQ(fit["residuals"].size(), 3u);
   EXPECT_EQ(b["frame_cycles_at_25fps"], 23760000);
   EXPECT_GT(b["tracks_at_25fps_100_particles"].get<int>(), 16);
