@@ -27,7 +27,7 @@ mkdir -p reports "$OUT"
   --benchmark_out_format=json > /dev/null
 "$OMNINAV" render --scenario paper_path --out "$OUT/paper_path" --force > /dev/null
 "$OMNINAV" budget --input "$OUT/paper_path" --window 30 --particles 100 --out "$OUT/budget_paper" --force > /dev/null 2>&1
-"$OMNINAV" budget --sweep --tracks 2,8,16,32,64,128,256 --sweep-particles 100 --frames 50 --out "$OUT/budget_sweep" --force > /dev/null 2>&1
+"$OMNINAV" budget --sweep --tracks 2,8,16,32,64,128,256 --sweep-particles 100 --frames 100 --out "$OUT/budget_sweep" --force > /dev/null 2>&1
 "$OMNINAV" render --scenario fast_motion --out "$OUT/fast_motion" --force > /dev/null
 for engine in float fixed; do
   "$OMNINAV" run --input "$OUT/fast_motion" --out "$OUT/run_$engine" --engine "$engine" --force --no-progress > /dev/null
