@@ -79,7 +79,8 @@ def sweep_section(sweep):
               f"- **Tracks x 100 particles that hold 25 frames/s** (a steady frame within "
               f"{sweep['frame_cycles_at_25fps']} cycles, 40 ms at {mhz:.0f} MHz): **{at_25}**, from the fit "
               f"(points run: {', '.join(map(str, c['tracks']))} tracks). Neither recognition nor reseeding "
-              "frames are in it (table above): the first frame recognizes every landmark over the whole frame" +
+              "frames are in it (table above): recognition searches the waiting colours over the whole frame, "
+              "as many a frame as its share allows (TUNING_RECOGNITION_BUDGET_PX)" +
               (" and drops the frame after it at " + ", ".join(dropping) if dropping else ", and no point dropped a frame") +
               ("; a frame in which trackers reseed costs " + ", ".join(reseeding) if reseeding else "; no tracker reseeded") +
               "."]
