@@ -247,7 +247,7 @@ void MultiLandmarkTracker::recognize_missing(const Frame& frame, const PosePredi
     }
     if (waiting.empty()) continue;
     // With every waiting landmark predicted, only their gates need searching (Fig. 9: map-aided)
-    cv::Rect area;
+    cv::Rect area, first_gate;
     Eigen::Vector2d centre = camera_->principal_point();
     bool all_predicted = true;
     for (const Slot* s : waiting) {
@@ -260,13 +260,19 @@ void MultiLandmarkTracker::recognize_missing(const Frame& frame, const PosePredi
       const cv::Rect gate(static_cast<int>(std::floor(p->x())) - reach, static_cast<int>(std::floor(p->y())) - reach,
                           2 * reach + 1, 2 * reach + 1);
       area = area.area() > 0 ? (area | gate) : gate;
-      if (s == waiting.front()) centre = *p;
+      if (s == waiting.front()) centre = *p, first_gate = gate;
     }
     // The blobs this colour's tracks follow are set aside, so the detections go to waiting ones.
     std::vector<FollowedBlob> followed;
     for (const Slot* t : tracked) followed.push_back({t->track.center, span(*t)});
     if (!all_predicted) area = cv::Rect(0, 0, frame.width(), frame.height());
-    const long pixels = static_cast<long>((area & cv::Rect(0, 0, frame.width(), frame.height())).area());
+    long pixels = static_cast<long>((area & cv::Rect(0, 0, frame.width(), frame.height())).area());
+    if (!searched_any && all_predicted && pixels > budget_left) {
+      // The share is spent (the tracks took it): this frame searches the first waiting landmark's
+      // gate alone, so that recognizing one more landmark costs a gate, not the whole colour.
+      area = first_gate;
+      pixels = static_cast<long>((area & cv::Rect(0, 0, frame.width(), frame.height())).area());
+    }
     if (searched_any && pixels > budget_left) {
       resume_colour_ = colour;  // this colour and those after it wait for the next frame
       break;

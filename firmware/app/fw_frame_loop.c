@@ -353,14 +353,22 @@ static int start_track(unsigned l, const hal_frame *frame, const fw_found *d) {
   return 1;
 }
 
+static long pixels_in_frame(fw_rect r, const hal_frame *frame) {
+  const long x0 = r.x > 0 ? r.x : 0, y0 = r.y > 0 ? r.y : 0;
+  const long x1 = r.x + r.w < (int)frame->width ? r.x + r.w : (long)frame->width;
+  const long y1 = r.y + r.h < (int)frame->height ? r.y + r.h : (long)frame->height;
+  return x1 > x0 && y1 > y0 ? (x1 - x0) * (y1 - y0) : 0;
+}
+
 /* Searches one colour unless its area overdraws *budget_left (tuning/omninav_tuning.h,
  * TUNING_RECOGNITION_BUDGET_PX) and an earlier colour was searched this frame: 1 searched, 0 not
  * (the budget stops here), -1 no landmark of it waits. */
 static int recognize_colour(const hal_frame *frame, unsigned colour, long *budget_left, int searched_any) {
   unsigned l, k, n, waiting = 0, all_predicted = 1, first = FW_MAP_MAX_LANDMARKS, followed = 0;
-  fw_rect area;
+  fw_rect area, first_gate;
   double cu = fw_config.camera.cx, cv = fw_config.camera.cy;
   area.x = area.y = area.w = area.h = 0;
+  first_gate = area;
   for (l = 0; l < fw_config.landmark_count; ++l) {
     if (fw_config.landmarks[l].color != colour || has_track(l)) continue;
     if (fw_states[l].status == FW_TRACK_OUTSIDE && fw_predicted.any) continue;
@@ -379,6 +387,7 @@ static int recognize_colour(const hal_frame *frame, unsigned colour, long *budge
       gate.x = (int)fw_floor_pow2(fw_predicted.u[l], 0, &finite) - reach; /* predicted: finite */
       gate.y = (int)fw_floor_pow2(fw_predicted.v[l], 0, &finite) - reach;
       gate.w = gate.h = 2 * reach + 1;
+      if (l == first) first_gate = gate;
       if (area.w > 0 && area.h > 0) { /* the bounding box of both (cv::Rect |) */
         const int x1 = area.x < gate.x ? area.x : gate.x, y1 = area.y < gate.y ? area.y : gate.y;
         const int x2 = area.x + area.w > gate.x + gate.w ? area.x + area.w : gate.x + gate.w;
@@ -397,11 +406,13 @@ static int recognize_colour(const hal_frame *frame, unsigned colour, long *budge
     area.w = frame->width;
     area.h = frame->height;
   }
-  { /* the search area within the frame (cv::Rect & in the reference) */
-    const long x0 = area.x > 0 ? area.x : 0, y0 = area.y > 0 ? area.y : 0;
-    const long x1 = area.x + area.w < (int)frame->width ? area.x + area.w : (long)frame->width;
-    const long y1 = area.y + area.h < (int)frame->height ? area.y + area.h : (long)frame->height;
-    const long pixels = x1 > x0 && y1 > y0 ? (x1 - x0) * (y1 - y0) : 0;
+  { /* the search area's pixels within the frame (cv::Rect & in the reference) */
+    long pixels = pixels_in_frame(area, frame);
+    if (!searched_any && all_predicted && pixels > *budget_left) {
+      /* the share is spent (the tracks took it): the first waiting landmark's gate alone */
+      area = first_gate;
+      pixels = pixels_in_frame(area, frame);
+    }
     if (searched_any && pixels > *budget_left) return 0;
     *budget_left -= pixels;
   }
