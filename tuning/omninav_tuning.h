@@ -67,12 +67,14 @@
 /* Recognition's share of a frame, so that acquiring many landmarks at once never overruns the
  * 40 ms of a PAL frame (issue 12): each frame the waiting colours are searched in turn (from the one
  * the last frame stopped at) while their search areas fit in TUNING_RECOGNITION_BUDGET_PX pixels
- * less TUNING_RECOGNITION_PX_PER_TRACK per track held; at least one colour a frame. The figures are
- * the DM6437's (omninav budget, firmware in the model): recognition ~9 cycles per pixel searched
- * (class map, box counts and their DDR2 traffic), a tracked landmark ~64 000 cycles (100 particles)
- * ~ 7 000 pixels; a 40 ms frame is 23.76 M cycles ~ 2.6 M pixels. Five 720 x 576 frames leave room
- * for the tracks' first frames (their search margin). At up to ~16 tracks every colour of a map of
- * <= 4 colours is searched each frame, as before the budget. */
+ * less TUNING_RECOGNITION_PX_PER_TRACK per track held; at least one colour a frame, and with the
+ * share spent, a colour whose waiting landmarks are all predicted is searched in the first one's
+ * gate alone. The figures are the DM6437's (omninav budget, firmware in the model): a whole
+ * 720 x 480 colour costs ~3 ms with no blob in it and ~6-7 ms with its landmarks in view (class map,
+ * box counts and their DDR2 traffic: ~12 cycles per pixel); a tracked landmark ~64 000 cycles a
+ * steady frame (100 particles), more in its first frames (search margin), so 8192 pixels (~100 000
+ * cycles) each. Three 720 x 576 frames of search (~25 ms) then leave a 2-track map two whole PAL
+ * colours a frame, and 256 tracks (27 ms) one gate. */
 #define TUNING_RECOGNITION_BUDGET_PX 1244160L         /* 3 x 720 x 576 */
 #define TUNING_RECOGNITION_PX_PER_TRACK 8192L
 

@@ -257,7 +257,7 @@ void add_budget(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--frames", o->frames,
                  "frames (default: 10; with --input: every frame, or at most this many; with --sweep: per point, at "
-                 "least 6; 256 tracks take ~62 to acquire, recognition having its share of each frame)")
+                 "least 6; 256 tracks take ~65 to acquire, recognition having its share of each frame)")
       ->check(CLI::Range(2u, 100000u));
   app.add_option("--camera", o->camera, "camera YAML (default: the rendered folder's camera.yaml)");
   app.add_option("--map", o->map, "landmark map YAML (default: the rendered folder's map.yaml)");
