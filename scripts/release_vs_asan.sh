@@ -4,12 +4,12 @@
 # with each binary on the same inputs and seeds, and every file they write is compared byte for byte.
 #   render (40 frames of paper_path), run (float, fixed and firmware engines; overlay.avi included),
 #   eval --json, track, localize (from the rendered truth's pixel observations), uart-decode (the
-#   firmware run's uart.bin), table2 --json, cycles --json, budget (synthetic and firmware in the
-#   loop), vectors (the whole set).
+#   firmware run's uart.bin), table2 --json, cycles --json, budget (the firmware in the loop: --input and
+#   --sweep), vectors (the whole set).
 # Left out of the comparison, nothing else: the JSON fields that measure this machine or build (fps,
 # wall_fps, wall_seconds, host_stack_bytes_max: ASan pads the stack) or name the output folder (input,
-# camera, map, uart paths), and the date
-# line SystemC writes into budget.vcd.
+# camera, map, uart paths) or the build's folder (elf: the firmware ELF's path), and the date line
+# SystemC writes into budget.vcd.
 # Needs build/ and build-asan/ (./dev build, ./dev asan). OMNINAV_A / OMNINAV_B override the two
 # binaries (e.g. release against release, to check the script itself). Prints one line per file and
 # exits 1 if any differs. Argument 1: the work folder (default out/release_vs_asan).
@@ -38,7 +38,7 @@ produce() {  # binary, folder
   "$bin" uart-decode --input "$d/run_firmware/uart.bin" --out "$d/uart_poses.csv" >/dev/null
   "$bin" table2 --trials 200 --seed 7 --json >"$d/table2.json"
   "$bin" cycles --json >"$d/cycles.json"
-  "$bin" budget --landmarks 2 --particles 100 --frames 4 --out "$d/budget" >/dev/null
+  "$bin" budget --sweep --tracks 2,4 --frames 6 --out "$d/budget_sweep" >/dev/null
   "$bin" budget --input "$d/clip" --frames 4 --out "$d/budget_firmware" >/dev/null
   "$bin" vectors --out "$d/vectors" >/dev/null
 }
@@ -49,7 +49,7 @@ normalized() {  # file
   case "$1" in
     *.json) python3 - "$1" <<'PY' ;;
 import json, sys
-skip = {"fps", "wall_fps", "wall_seconds", "host_stack_bytes_max", "input", "camera", "map", "uart"}
+skip = {"fps", "wall_fps", "wall_seconds", "host_stack_bytes_max", "input", "camera", "map", "uart", "elf"}
 def strip(v):
     if isinstance(v, dict):
         return {k: strip(x) for k, x in v.items() if k not in skip}

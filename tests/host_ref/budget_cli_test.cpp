@@ -124,7 +124,12 @@ TEST_F(BudgetCli, SweepFitsWhatTheFirmwareCostsPerTrack) {
   ASSERT_EQ(b["points"].size(), 3u);
   for (const auto& p : b["points"]) {
     // Landmarks 1 and 2 from frame 0, the rest once uncovered at frame 2: all tracked by frame 3,
-    // and none lost or dropped after (the first frame's recognition of every colour may drop one).
+    // and none lost or dropped after. No frame dropped at all: recognition has its share of each
+    // frame (TUNING_RECOGNITION_BUDGET_PX). Measured (model cycles, not wall time): the worst frame
+    // 8.5, 11.6, 11.6 ms at 2, 8, 16 tracks; before the share the 16-track point's first frames
+    // searched every colour at once, 54.5 ms, and dropped one.
+    EXPECT_EQ(p["frames_dropped"], 0) << p.dump();
+    EXPECT_LT(p["latency_ms"]["max"].get<double>(), 20.0) << p.dump();
     EXPECT_GE(p["steady_frames"].get<unsigned>(), 4u) << p.dump();
     EXPECT_LE(p["first_frame_all_tracked"].get<int>(), 3) << p.dump();
     EXPECT_EQ(p["tracks_acquired"], p["tracks"]) << p.dump();
