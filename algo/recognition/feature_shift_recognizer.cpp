@@ -57,7 +57,7 @@ std::vector<Detection> FeatureShiftRecognizer::detect(const Frame& frame, const 
       for (int i = 0; i < config_.mean_shift_iterations; ++i) {
         Eigen::Vector2d next = centre;
         if (members.centroid(square_at(centre, 2.0 * window), &next) == 0) break;
-        const bool settled = (next - centre).norm() < 0.25;
+        const bool settled = (next - centre).squaredNorm() < 0.25 * 0.25;  // squared: the firmware takes no sqrt
         centre = next;
         if (settled) break;
       }

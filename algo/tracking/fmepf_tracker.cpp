@@ -89,7 +89,7 @@ TrackResult FmepfTracker::update(const Frame& frame) {
       int wx = 0, wy = 0;
       core_.window_top_left(frame, centre.x(), centre.y(), &wx, &wy);
       const Eigen::Vector2d next = core_.refine_centre(frame, wx, wy, params_.centroid_grow_px);
-      const bool settled = (next - centre).norm() < 0.05;
+      const bool settled = (next - centre).squaredNorm() < 0.05 * 0.05;  // squared: the firmware takes no sqrt
       centre = next;
       if (settled) break;
     }

@@ -154,7 +154,7 @@ Eigen::Vector2d MultiLandmarkTracker::class_centroid(const Frame& frame, const S
     const cv::Rect window(static_cast<int>(std::lround(c.x() - 0.5 * (side - 1))),
                           static_cast<int>(std::lround(c.y() - 0.5 * (side - 1))), side, side);
     if (members.centroid(window, &next) == 0) break;
-    const bool settled = (next - c).norm() < 0.05;
+    const bool settled = (next - c).squaredNorm() < 0.05 * 0.05;  // squared: the firmware takes no sqrt
     c = next;
     if (settled) break;
   }

@@ -68,7 +68,7 @@ void fw_class_centroid(const hal_frame *f, const fw_color_box *box, int side, do
     if (n == 0) break;
     nu = (double)sx / n;
     nv = (double)sy / n;
-    settled = sqrt((nu - u) * (nu - u) + (nv - v) * (nv - v)) < 0.05;
+    settled = (nu - u) * (nu - u) + (nv - v) * (nv - v) < 0.05 * 0.05; /* squared: no RTS sqrt */
     u = nu;
     v = nv;
     if (settled) break;

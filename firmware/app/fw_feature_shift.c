@@ -285,7 +285,7 @@ int fw_feature_shift_detect(const hal_frame *f, const fw_color_box *color, int w
         double nu = cu, nv = cv;
         int settled;
         if (centroid(&m, square_at(cu, cv, 2.0 * window), &nu, &nv) == 0) break;
-        settled = sqrt((nu - cu) * (nu - cu) + (nv - cv) * (nv - cv)) < 0.25;
+        settled = (nu - cu) * (nu - cu) + (nv - cv) * (nv - cv) < 0.25 * 0.25; /* squared: no RTS sqrt */
         cu = nu;
         cv = nv;
         if (settled) break;
