@@ -7,9 +7,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <set>
+#include <type_traits>
 
 namespace omninav::render {
 namespace {
@@ -75,11 +78,40 @@ class Fields {
   template <typename T>
   void get(const char* key, T& out) {
     if (!has(key)) return;
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      out = integer<T>(key, j_.at(key));
+      return;
+    }
     try {
       out = j_.at(key).get<T>();
     } catch (const json::exception&) {
       throw UserError(where(key) + ": wrong type");
     }
+  }
+  // nlohmann's get<int> casts a float (and any out-of-range number) to the integer: undefined for
+  // 5.6e76 (a fuzz finding, fuzz/regressions/scenario_file/frames_beyond_int.yaml). So an integer
+  // field takes an integer, or a float with an integral value, within T's range; else one line.
+  template <typename T>
+  T integer(const char* key, const json& v) const {
+    const std::string expected = std::is_signed_v<T> ? "an integer" : "a non-negative integer";
+    if (v.is_number_unsigned()) {
+      const auto u = v.get<std::uint64_t>();
+      if (u <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())) return static_cast<T>(u);
+    } else if (v.is_number_integer()) {
+      const auto i = v.get<std::int64_t>();
+      if (i >= 0 ? static_cast<std::uint64_t>(i) <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                 : std::is_signed_v<T> && i >= static_cast<std::int64_t>(std::numeric_limits<T>::min()))
+        return static_cast<T>(i);
+    } else if (v.is_number_float()) {
+      const double d = v.get<double>();
+      if (std::isfinite(d) && d == std::floor(d) && d >= static_cast<double>(std::numeric_limits<T>::min()) &&
+          d < std::ldexp(1.0, std::numeric_limits<T>::digits))  // T's max + 1, exact in a double
+        return static_cast<T>(d);
+    } else {
+      throw UserError(where(key) + ": wrong type (" + expected + " is expected)");
+    }
+    throw UserError(where(key) + ": " + v.dump() + " is not " + expected + " in range (" + expected + " up to " +
+                    std::to_string(std::numeric_limits<T>::max()) + ")");
   }
   template <typename T>
   T require(const char* key) {

@@ -101,6 +101,11 @@ TEST(Scenarios, BadFilesAreOneLineErrorsNamingTheField) {
   expect_bad("base: paper_table2\nlandmarks: [{id: 1, color: red, x: 0, y: 0, z: 0.5}]\n", {"landmark 1", "above the lens"});
   expect_bad("base: paper_table2\ntrajectory: {waypoints: [{x: 40, y: 0}]}\n", {"outside the room"});
   expect_bad("base: nowhere\n", {"no built-in scenario 'nowhere'"});
+  // integers: a float beyond int (a fuzz finding: nlohmann's cast was undefined), a fraction, a string
+  expect_bad("base: paper_table2\nframes: 55555555555555555555555555555555555555555555555555555555555555555555552\n",
+             {"frames", "not an integer in range"});
+  expect_bad("base: paper_table2\nframes: 12.5\n", {"frames", "not an integer in range"});
+  expect_bad("base: paper_table2\nframes: many\n", {"frames", "wrong type", "an integer is expected"});
   expect_bad("landmarks: [\n", {"bad.yaml", "not valid"});
   expect_error_mentions<UserError>([&] { load_scenario("no_such_scenario"); }, {"no_such_scenario", "paper_table2"});
 }
