@@ -265,13 +265,14 @@ void MultiLandmarkTracker::recognize_missing(const Frame& frame, const PosePredi
     // The blobs this colour's tracks follow are set aside, so the detections go to waiting ones.
     std::vector<FollowedBlob> followed;
     for (const Slot* t : tracked) followed.push_back({t->track.center, span(*t)});
-    if (!all_predicted) area = cv::Rect(0, 0, frame.width(), frame.height());
-    long pixels = static_cast<long>((area & cv::Rect(0, 0, frame.width(), frame.height())).area());
+    const cv::Rect whole(0, 0, frame.width(), frame.height());
+    if (!all_predicted) area = whole;
+    long pixels = static_cast<long>((area & whole).area());
     if (!searched_any && all_predicted && pixels > budget_left) {
       // The share is spent (the tracks took it): this frame searches the first waiting landmark's
       // gate alone, so that recognizing one more landmark costs a gate, not the whole colour.
       area = first_gate;
-      pixels = static_cast<long>((area & cv::Rect(0, 0, frame.width(), frame.height())).area());
+      pixels = static_cast<long>((area & whole).area());
     }
     if (searched_any && pixels > budget_left) {
       resume_colour_ = colour;  // this colour and those after it wait for the next frame

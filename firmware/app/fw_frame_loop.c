@@ -353,11 +353,14 @@ static int start_track(unsigned l, const hal_frame *frame, const fw_found *d) {
   return 1;
 }
 
+/* The pixels of r within the frame (cv::Rect & in the reference). */
 static long pixels_in_frame(fw_rect r, const hal_frame *frame) {
-  const long x0 = r.x > 0 ? r.x : 0, y0 = r.y > 0 ? r.y : 0;
-  const long x1 = r.x + r.w < (int)frame->width ? r.x + r.w : (long)frame->width;
-  const long y1 = r.y + r.h < (int)frame->height ? r.y + r.h : (long)frame->height;
-  return x1 > x0 && y1 > y0 ? (x1 - x0) * (y1 - y0) : 0;
+  fw_rect whole;
+  whole.x = whole.y = 0;
+  whole.w = (int)frame->width;
+  whole.h = (int)frame->height;
+  r = fw_rect_intersect(r, whole);
+  return r.w > 0 && r.h > 0 ? (long)r.w * r.h : 0;
 }
 
 /* Searches one colour unless its area overdraws *budget_left (tuning/omninav_tuning.h,
@@ -406,7 +409,7 @@ static int recognize_colour(const hal_frame *frame, unsigned colour, long *budge
     area.w = frame->width;
     area.h = frame->height;
   }
-  { /* the search area's pixels within the frame (cv::Rect & in the reference) */
+  {
     long pixels = pixels_in_frame(area, frame);
     if (!searched_any && all_predicted && pixels > *budget_left) {
       /* the share is spent (the tracks took it): the first waiting landmark's gate alone */

@@ -110,7 +110,7 @@ class Fields {
     } else {
       throw UserError(where(key) + ": wrong type (" + expected + " is expected)");
     }
-    throw UserError(where(key) + ": " + v.dump() + " is not " + expected + " in range (" + expected + " up to " +
+    throw UserError(where(key) + ": " + v.dump() + " is not " + expected + " in range (up to " +
                     std::to_string(std::numeric_limits<T>::max()) + ")");
   }
   template <typename T>
